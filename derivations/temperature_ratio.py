@@ -1,0 +1,57 @@
+"""The temperature ratio gamma = T0/T and its density derivative.
+
+With the same stochastic acceleration for both species the steady state requires
+gamma zeta0* = M zeta*                                                           (n4.1)
+We write it as the residual F(gamma) = gamma zeta0*(gamma) - M zeta* = 0. For gamma
+above gamma_min = M(1+alpha0)/(1+2M-alpha0) (where the bracket of (n6) vanishes) F is
+increasing and convex, so it has exactly one admissible root: the runtime solver
+(granseg.temperature_ratio) brackets it and runs a monotone Newton iteration from the
+right, using the residual and its gamma-derivative emitted from here.
+
+d gamma/d phi follows by implicit differentiation of F(gamma(phi), chi(phi), chi0(phi)) = 0
+(n7); SymPy derives it here and ``limits`` checks it against the printed (n7).
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+from .cooling_rates import zeta0_star, zeta_star
+from .symbols import M, alpha0, chi, chi0, d, dchi, dchi0, gamma, phi
+
+
+def residual(d_: sp.Expr = d) -> sp.Expr:
+    """F = gamma zeta0*(gamma) - M zeta*                                            (n4.1)"""
+    return gamma * zeta0_star(d_) - M * zeta_star(d_)
+
+
+def residual_dgamma(d_: sp.Expr = d) -> sp.Expr:
+    """dF/d gamma, for the Newton step."""
+    return sp.diff(residual(d_), gamma)
+
+
+def gamma_min() -> sp.Expr:
+    """Zero of the bracket of (n6): gamma zeta0* vanishes there and is increasing above."""
+    root = sp.solve(sp.Eq(2 * gamma * (1 + M) - (M + gamma) * (1 + alpha0), 0), gamma)
+    (g,) = root
+    return sp.simplify(g)
+
+
+def dgamma_dphi(d_: sp.Expr = d) -> sp.Expr:
+    """d gamma/d phi by implicit differentiation of (n4.1)                         (n7)
+
+    gamma, chi and chi0 are made functions of phi, F is differentiated totally, and
+    the equation dF/dphi = 0 is solved for gamma'(phi).
+    """
+    g, c, c0 = (sp.Function(name)(phi) for name in ("g", "c", "c0"))
+    F = residual(d_).subs({gamma: g, chi: c, chi0: c0})
+    dF = sp.diff(F, phi)
+    (sol,) = sp.solve(sp.Eq(dF, 0), sp.Derivative(g, phi))
+    sol = sol.subs({sp.Derivative(c, phi): dchi, sp.Derivative(c0, phi): dchi0})
+    return sol.subs({g: gamma, c: chi, c0: chi0})
+
+
+def dgamma_dphi_printed(d_: sp.Expr = d) -> sp.Expr:
+    """(n7) as printed: [M zeta*_chi chi' - gamma zeta0*_chi0 chi0'] / [zeta0* + gamma d zeta0*/d gamma]."""
+    z, z0 = zeta_star(d_), zeta0_star(d_)
+    num = M * sp.diff(z, chi) * dchi - gamma * sp.diff(z0, chi0) * dchi0
+    return num / (z0 + gamma * sp.diff(z0, gamma))

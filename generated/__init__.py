@@ -1,0 +1,1 @@
+"""Numeric kernels emitted by tools/regenerate.py from derivations/. Do not edit."""

@@ -1,0 +1,1 @@
+"""granseg: segregation of an intruder in a heated granular dense gas."""
