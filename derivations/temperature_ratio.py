@@ -39,15 +39,12 @@ def gamma_min() -> sp.Expr:
 def dgamma_dphi(d_: sp.Expr = d) -> sp.Expr:
     """d gamma/d phi by implicit differentiation of (n4.1)                         (n7)
 
-    gamma, chi and chi0 are made functions of phi, F is differentiated totally, and
-    the equation dF/dphi = 0 is solved for gamma'(phi).
+    F(gamma(phi), chi(phi), chi0(phi)) = 0 for all phi, so by the chain rule
+    gamma' = -(F_chi chi' + F_chi0 chi0') / F_gamma. ``limits`` checks this equals
+    the printed (n7) identically.
     """
-    g, c, c0 = (sp.Function(name)(phi) for name in ("g", "c", "c0"))
-    F = residual(d_).subs({gamma: g, chi: c, chi0: c0})
-    dF = sp.diff(F, phi)
-    (sol,) = sp.solve(sp.Eq(dF, 0), sp.Derivative(g, phi))
-    sol = sol.subs({sp.Derivative(c, phi): dchi, sp.Derivative(c0, phi): dchi0})
-    return sol.subs({g: gamma, c: chi, c0: chi0})
+    F = residual(d_)
+    return -(sp.diff(F, chi) * dchi + sp.diff(F, chi0) * dchi0) / sp.diff(F, gamma)
 
 
 def dgamma_dphi_printed(d_: sp.Expr = d) -> sp.Expr:

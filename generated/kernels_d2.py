@@ -1,0 +1,218 @@
+# GENERATED FILE - DO NOT EDIT.
+# Emitted by tools/regenerate.py from the SymPy derivations
+#   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py
+# through the template tools/templates/dimension_module.py.j2.
+# sources-sha256: a361d4acba4a73c6e220f49817a951366f4565b640a0e88062454eb900c5d47c
+# Regenerate with:  python -m tools.regenerate
+"""Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0)).
+
+Every function is a numba ``@njit(cache=True)`` scalar kernel except ``evaluate``,
+which loops over flat parameter arrays and runs the whole chain
+closures -> gamma (n4.1) -> d gamma/d phi (n7) -> transport (order 1) -> Lambda (4).
+"""
+import math
+
+import numpy as np
+from numba import njit
+
+D = 2
+#: Sonine orders emitted for this dimension.
+ORDERS = (1,)
+#: Whether the closure provides the intruder chemical potential (needed by D* for phi > 0).
+HAS_MU0 = False
+#: Columns of the array filled by ``evaluate``.
+FIELDS = ("gamma", "dgamma_dphi", "chi", "chi0", "p_star", "beta", "zeta_star", "zeta0_star", "nu_D_star", "D0_star", "D_star", "DT_star", "Lambda", "iterations", )
+
+
+
+@njit(cache=True)
+def closures(phi, omega):
+    """(chi, dchi/dphi, chi0, dchi0/dphi, phi d(mu0/T)/dphi): hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0). (7.2)-(7.4)"""
+    t0 = 1 - (7.0/16.0)*phi
+    t1 = 1 - phi
+    t2 = t1**(-2)
+    t3 = t1**(-3)
+    t4 = omega/(omega + 1)
+    t5 = ((9.0/8.0))*t2*t4
+    chi = t0*t2
+    dchi = 2*t0*t3 - (7.0/16.0)*t2
+    chi0 = phi*t5 + 1/t1
+    dchi0 = ((9.0/4.0))*phi*t3*t4 + t2 + t5
+    dmu0 = 0.0
+    return (chi, dchi, chi0, dchi0, dmu0)
+
+
+@njit(cache=True)
+def gamma_min(M, alpha0):
+    """Lower end of the bracket of gamma: the zero of the bracket of (n6)."""
+    g = M*(alpha0 + 1)/(2*M - alpha0 + 1)
+    return g
+
+
+@njit(cache=True)
+def residual(gamma, M, omega, alpha, alpha0, chi, chi0):
+    """F = gamma zeta0* - M zeta*. (n4.1)"""
+    t0 = math.sqrt(math.pi)
+    t1 = alpha0 + 1
+    t2 = 1/(M + 1)
+    t3 = M + gamma
+    F = -(1.0/2.0)*math.sqrt(2)*M*chi*t0*(1 - alpha**2) + 2*chi0*gamma*t0*t1*t2*math.sqrt(t3)*(1 - (1.0/2.0)*t1*t2*t3/gamma)*(((1.0/2.0))*omega + (1.0/2.0))/math.sqrt(M)
+    return F
+
+
+@njit(cache=True)
+def residual_dgamma(gamma, M, omega, alpha, alpha0, chi, chi0):
+    """dF/dgamma, for Newton. (n4.1)"""
+    t0 = math.sqrt(math.pi)
+    t1 = (1.0/math.sqrt(M))
+    t2 = M + gamma
+    t3 = 1/(M + 1)
+    t4 = alpha0 + 1
+    t5 = t3*t4
+    t6 = ((1.0/2.0))*t5/gamma
+    t7 = ((1.0/2.0))*omega + (1.0/2.0)
+    t8 = chi0*t0*t1*t5*t7*(-t2*t6 + 1)
+    t9 = math.sqrt(t2)
+    t10 = 2*t9
+    dF = chi0*gamma*t0*t1*t10*t5*t7*(-t6 + ((1.0/2.0))*t2*t3*t4/gamma**2) + gamma*t8/t9 + t10*t8
+    return dF
+
+
+@njit(cache=True)
+def dgamma_dphi(M, omega, alpha, alpha0, gamma, chi, dchi, chi0, dchi0):
+    """d gamma/d phi by implicit differentiation of (n4.1). (n7)"""
+    t0 = math.sqrt(math.pi)
+    t1 = M + gamma
+    t2 = 1/(M + 1)
+    t3 = alpha0 + 1
+    t4 = t2*t3
+    t5 = ((1.0/2.0))*t4/gamma
+    t6 = -t1*t5 + 1
+    t7 = (1.0/math.sqrt(M))
+    t8 = ((1.0/2.0))*omega + (1.0/2.0)
+    t9 = math.sqrt(t1)
+    t10 = 2*t9
+    t11 = gamma*t0*t10*t4*t7*t8
+    t12 = chi0*t0*t4*t6*t7*t8
+    dg = (((1.0/2.0))*math.sqrt(2)*M*dchi*t0*(1 - alpha**2) - dchi0*t11*t6)/(chi0*t11*(-t5 + ((1.0/2.0))*t1*t2*t3/gamma**2) + gamma*t12/t9 + t10*t12)
+    return dg
+
+
+@njit(cache=True)
+def state(M, omega, phi, alpha, alpha0, gamma, chi, dchi, chi0):
+    """(p*, beta, zeta*, zeta0*, nu_D*). (n1), (2.2), (n5), (n6), (n4)"""
+    t0 = chi*phi
+    t1 = 2*t0
+    t2 = dchi*phi**2
+    t3 = math.sqrt(math.pi)
+    t4 = M + gamma
+    t5 = (alpha0 + 1)/(M + 1)
+    t6 = chi0*t3*math.sqrt(t4)*t5*(((1.0/2.0))*omega + (1.0/2.0))/math.sqrt(M)
+    p_star = t0*(alpha + 1) + 1
+    beta = alpha*t1 + alpha*t2 + t1 + t2 + 1
+    zeta_star = ((1.0/2.0))*math.sqrt(2)*chi*t3*(1 - alpha**2)
+    zeta0_star = 2*t6*(1 - (1.0/2.0)*t4*t5/gamma)
+    nu_D_star = t6
+    return (p_star, beta, zeta_star, zeta0_star, nu_D_star)
+
+
+@njit(cache=True)
+def thermal_diffusion_factor(p_star, beta, D0_star, D_star, DT_star, gstar):
+    """Lambda. (4)"""
+    lam = (DT_star*beta - (D0_star + D_star)*(gstar + p_star))/(D0_star*beta)
+    return lam
+
+
+@njit(cache=True)
+def transport_sonine1(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, chi0, dchi0, dmu0):
+    """(D0*, D^T*, D*) in the first Sonine approximation. (n2), (n3), (5)"""
+    t0 = alpha0 + 1
+    t1 = M + gamma
+    t2 = M + 1
+    t3 = math.sqrt(M)*t2/(math.sqrt(math.pi)*chi0*t0*math.sqrt(t1)*(((1.0/2.0))*omega + (1.0/2.0)))
+    t4 = chi*phi
+    t5 = 2*t4
+    t6 = dchi*phi**2
+    D0 = gamma*t3
+    DT = t3*(((1.0/2.0))*M*chi0*phi*t0*(omega + 1)**2/t2 - M*(t4*(alpha + 1) + 1) + gamma)
+    Dm = t3*(-M*(alpha*t5 + alpha*t6 + t5 + t6 + 1) + dgamma*phi + dmu0*t0*t1/(2*M + 2))
+    return (D0, DT, Dm)
+
+
+@njit(cache=True)
+def solve_gamma(M, omega, alpha, alpha0, chi, chi0):
+    """Root of F(gamma) = gamma zeta0* - M zeta* (n4.1); returns (gamma, iterations).
+
+    F is increasing and convex above gamma_min (see derivations/temperature_ratio.py),
+    so after bracketing the root from the right, Newton's iterates decrease
+    monotonically onto it: no starting-guess luck, quadratic convergence.
+    """
+    lo = gamma_min(M, alpha0)
+    hi = max(2.0 * lo, lo + 1.0)
+    iterations = 0
+    while residual(hi, M, omega, alpha, alpha0, chi, chi0) < 0.0:
+        hi *= 2.0
+        iterations += 1
+    g = hi
+    for _ in range(200):
+        iterations += 1
+        f = residual(g, M, omega, alpha, alpha0, chi, chi0)
+        if f <= 0.0:
+            break
+        step = f / residual_dgamma(g, M, omega, alpha, alpha0, chi, chi0)
+        g_new = g - step
+        if g_new <= lo:
+            g_new = 0.5 * (g + lo)
+        if g - g_new <= 4e-16 * g:
+            g = g_new
+            break
+        g = g_new
+    return g, iterations
+
+
+@njit(cache=True)
+def evaluate(M, omega, phi, alpha, alpha0, gstar, order, use_dgamma, equipartition, out):
+    """Fill out[i, :] with FIELDS for each parameter point i (flat float64 arrays).
+
+    order: Sonine order; use_dgamma=False drops d gamma/d phi (the criterion of
+    the paper's Ref. [G08]); equipartition=True imposes T0 = T (gamma = 1).
+    gstar = -inf selects the |g*| -> infinity limit: the Lambda column then holds
+    lim Lambda/|g*| = (D0* + D*)/(beta D0*).
+    """
+    for i in range(M.shape[0]):
+        chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+        if equipartition:
+            gamma, iterations = 1.0, 0
+            dgamma = 0.0
+        else:
+            gamma, iterations = solve_gamma(M[i], omega[i], alpha[i], alpha0[i], chi, chi0)
+            dgamma = dgamma_dphi(M[i], omega[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0, dchi0)
+        dg = dgamma if use_dgamma else 0.0
+        p_star, beta, zeta_star, zeta0_star, nu_D_star = state(
+            M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0
+        )
+        if order == 1:
+            D0, DT, Dm = transport_sonine1(
+                M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
+            )
+        else:
+            D0, DT, Dm = math.nan, math.nan, math.nan
+        if math.isinf(gstar[i]):
+            lam = (D0 + Dm) / (beta * D0)
+        else:
+            lam = thermal_diffusion_factor(p_star, beta, D0, Dm, DT, gstar[i])
+        row = out[i]
+        row[0] = gamma
+        row[1] = dgamma
+        row[2] = chi
+        row[3] = chi0
+        row[4] = p_star
+        row[5] = beta
+        row[6] = zeta_star
+        row[7] = zeta0_star
+        row[8] = nu_D_star
+        row[9] = D0
+        row[10] = Dm
+        row[11] = DT
+        row[12] = lam
+        row[13] = iterations

@@ -1,0 +1,112 @@
+"""The ``granseg`` command line.
+
+    granseg coeffs  --d 3 --M 0.125 --omega 2 --phi 0.2 --alpha 0.5 [--alpha0 A] [--order N] [--gstar G|-inf] [--json]
+    granseg figure  NAME [--out DIR]
+    granseg simulate SCENE.toml|NAME [...]      (DSMC; see granseg simulate --help)
+
+Bad input prints one line ``granseg: error: ...`` and exits with status 2.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import math
+import sys
+
+#: Subcommands contributed by sub-packages: module name -> must define add_parser(subparsers).
+PLUGINS = ("granseg.dsmc.cli", "granseg.figures.cli")
+
+
+def _gstar(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid g* value {text!r} (a number <= 0, or -inf)") from None
+
+
+def _add_physics(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--d", type=int, default=3, help="dimension (2 or 3; default 3)")
+    p.add_argument("--M", type=float, required=True, help="mass ratio m0/m > 0")
+    p.add_argument("--omega", type=float, required=True, help="size ratio sigma0/sigma > 0")
+    p.add_argument("--phi", type=float, required=True, help="solid fraction, [0, 0.64) for spheres")
+    p.add_argument("--alpha", type=float, required=True, help="gas-gas restitution in (0, 1]")
+    p.add_argument("--alpha0", type=float, default=None, help="intruder-gas restitution in (0, 1] (default alpha)")
+    p.add_argument("--order", type=int, default=1, help="Sonine order (1 or 2)")
+    p.add_argument("--no-dgamma", action="store_true", help="drop d gamma/d phi (the criterion of Ref. [G08])")
+    p.add_argument("--equipartition", action="store_true", help="impose T0 = T")
+
+
+def _coeffs(args: argparse.Namespace) -> int:
+    from . import coefficients, thermal_diffusion_factor
+
+    kw = dict(d=args.d, M=args.M, omega=args.omega, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
+              order=args.order, dgamma=not args.no_dgamma, equipartition=args.equipartition)
+    result = coefficients(**kw).as_dict()
+    if args.gstar is not None:
+        result["Lambda"] = float(thermal_diffusion_factor(gstar=args.gstar, **kw))
+    if args.json:
+        print(json.dumps(result))
+    else:
+        for k, v in result.items():
+            label = k
+            if k == "Lambda" and math.isinf(args.gstar):
+                label = "Lambda/|g*| (|g*| -> inf)"
+            print(f"{label:>26} = {v:.12g}")
+    return 0
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (exit status 2) instead of usage dumps."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+
+def _join_negative_values(argv: list[str]) -> list[str]:
+    """Let ``--gstar -inf`` through: argparse would take '-inf' for an option."""
+    out: list[str] = []
+    it = iter(argv)
+    for tok in it:
+        if tok in ("--gstar", "--set") :
+            nxt = next(it, None)
+            out.append(tok if nxt is None else f"{tok}={nxt}")
+        else:
+            out.append(tok)
+    return out
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="granseg", description="Segregation of an intruder in a heated granular dense gas.")
+    sub = parser.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("coeffs", help="temperature ratio, D0*, D*, D^T* (and Lambda) at one point")
+    _add_physics(c)
+    c.add_argument("--gstar", type=_gstar, default=None, help="reduced gravity g* <= 0, or -inf; prints Lambda")
+    c.add_argument("--json", action="store_true", help="print one JSON object")
+    c.set_defaults(func=_coeffs)
+    for name in PLUGINS:
+        try:
+            plugin = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name and name.startswith(exc.name):
+                continue  # that sub-package is not installed in this build
+            raise
+        plugin.add_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(_join_negative_values(list(sys.argv[1:] if argv is None else argv)))
+    try:
+        return int(args.func(args) or 0)
+    except (ValueError, FloatingPointError, FileNotFoundError) as exc:
+        print(f"granseg: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("granseg: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,1 @@
+"""Developer tools: code regeneration, benchmarks, long validations."""

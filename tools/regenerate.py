@@ -1,0 +1,193 @@
+"""Regenerate generated/ from derivations/: ``python -m tools.regenerate [--check]``.
+
+For each dimension with a closure (derivations.closures.CLOSURES) the SymPy expressions
+of the derivations are specialised to that d, reduced by common-subexpression
+elimination, printed as Python/numba source and rendered through
+tools/templates/dimension_module.py.j2 into generated/<closure>_d<d>.py.
+
+Output is byte-identical from run to run: SymPy's printing and CSE are ordered, the
+process runs with PYTHONHASHSEED=0 (it re-executes itself if needed), and the header
+carries a SHA-256 of the inputs (derivation sources, this file, the template) rather
+than a date. ``--check`` regenerates into memory and exits 1 if generated/ is stale.
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import importlib
+import os
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+from sympy.printing.pycode import PythonCodePrinter
+
+ROOT = Path(__file__).resolve().parent.parent
+GENERATED = ROOT / "generated"
+TEMPLATES = ROOT / "tools" / "templates"
+
+FIELDS = (
+    "gamma", "dgamma_dphi", "chi", "chi0", "p_star", "beta", "zeta_star", "zeta0_star",
+    "nu_D_star", "D0_star", "D_star", "DT_star", "Lambda", "iterations",
+)
+
+
+@dataclass
+class Function:
+    name: str
+    args: list[str]
+    doc: str
+    body: list[tuple[str, str]]
+    returns: str
+
+
+class KernelPrinter(PythonCodePrinter):
+    """Python source that numba compiles: math.* functions, float literals for rationals."""
+
+    def __init__(self) -> None:
+        super().__init__({"fully_qualified_modules": True, "standard": "python3"})
+
+    def _print_Rational(self, expr: sp.Rational) -> str:
+        return f"({float(expr.p)!r}/{float(expr.q)!r})"
+
+    def _print_Pow(self, expr: sp.Pow, rational: bool = False) -> str:
+        base, exp = expr.as_base_exp()
+        if exp == sp.Rational(1, 2):
+            return f"math.sqrt({self._print(base)})"
+        if exp == -sp.Rational(1, 2):
+            return f"(1.0/math.sqrt({self._print(base)}))"
+        if exp.is_Rational and exp.q == 2:
+            # x**(k/2) = sqrt(x)**k: exact integer power of a correctly rounded sqrt.
+            return f"math.sqrt({self._print(base)})**{int(exp.p)}"
+        return super()._print_Pow(expr, rational)
+
+
+def emit(name: str, args, outputs: dict[str, sp.Expr], doc: str) -> Function:
+    """CSE-reduce ``outputs`` and print them as the body of a scalar kernel."""
+    printer = KernelPrinter()
+    names = list(outputs)
+    exprs = [sp.sympify(outputs[k]) for k in names]
+    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), order="canonical")
+    body = [(printer.doprint(s), printer.doprint(e)) for s, e in replacements]
+    body += [(k, printer.doprint(e)) for k, e in zip(names, reduced)]
+    returns = names[0] if len(names) == 1 else "(" + ", ".join(names) + ")"
+    arg_names = [str(a) for a in args]
+    free = set().union(*(e.free_symbols for e in exprs)) if exprs else set()
+    missing = {str(s) for s in free} - set(arg_names)
+    if missing:
+        raise RuntimeError(f"{name}: expressions use symbols not in the argument list: {missing}")
+    return Function(name, arg_names, doc, body, returns)
+
+
+def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
+    """All kernels for one dimension, and the Sonine orders and sources they came from."""
+    from derivations import closures, cooling_rates, equation_of_state, first_sonine
+    from derivations import temperature_ratio, thermal_diffusion_factor as tdf
+    from derivations.symbols import (
+        M, STATE, alpha, alpha0, chi, chi0, dchi, dchi0, gamma, omega, phi,
+    )
+
+    cl = closures.CLOSURES[d]
+    dim = d
+    d = sp.Integer(dim)  # exact, so that pi**((d-1)/2) and Gamma(d/2) stay symbolic
+    sources = ["derivations/closures.py", "derivations/equation_of_state.py",
+               "derivations/cooling_rates.py", "derivations/temperature_ratio.py",
+               "derivations/first_sonine.py", "derivations/thermal_diffusion_factor.py"]
+    fns = [
+        emit("closures", [phi, omega], {
+            "chi": cl.chi, "dchi": cl.dchi, "chi0": cl.chi0, "dchi0": cl.dchi0,
+            "dmu0": cl.dmu0 if cl.dmu0 is not None else sp.Float(0.0),
+        }, f"(chi, dchi/dphi, chi0, dchi0/dphi, phi d(mu0/T)/dphi): {cl.name}. (7.2)-(7.4)"),
+        emit("gamma_min", [M, alpha0], {"g": temperature_ratio.gamma_min()},
+             "Lower end of the bracket of gamma: the zero of the bracket of (n6)."),
+        emit("residual", [gamma, M, omega, alpha, alpha0, chi, chi0],
+             {"F": temperature_ratio.residual(d)}, "F = gamma zeta0* - M zeta*. (n4.1)"),
+        emit("residual_dgamma", [gamma, M, omega, alpha, alpha0, chi, chi0],
+             {"dF": temperature_ratio.residual_dgamma(d)}, "dF/dgamma, for Newton. (n4.1)"),
+        emit("dgamma_dphi", [M, omega, alpha, alpha0, gamma, chi, dchi, chi0, dchi0],
+             {"dg": temperature_ratio.dgamma_dphi(d)},
+             "d gamma/d phi by implicit differentiation of (n4.1). (n7)"),
+        emit("state", [M, omega, phi, alpha, alpha0, gamma, chi, dchi, chi0], {
+            "p_star": equation_of_state.pressure(d), "beta": equation_of_state.beta(d),
+            "zeta_star": cooling_rates.zeta_star(d), "zeta0_star": cooling_rates.zeta0_star(d),
+            "nu_D_star": first_sonine.nu_D_star(d),
+        }, "(p*, beta, zeta*, zeta0*, nu_D*). (n1), (2.2), (n5), (n6), (n4)"),
+        emit("thermal_diffusion_factor", list(tdf.thermal_diffusion_factor().free_symbols
+                                              and [tdf.p, tdf.b, tdf.D0, tdf.D, tdf.DT, tdf.g]),
+             {"lam": tdf.thermal_diffusion_factor()}, "Lambda. (4)"),
+    ]
+    orders = [1]
+    c1 = first_sonine.coefficients(d)
+    fns.append(emit("transport_sonine1", list(STATE),
+                    {"D0": c1["D0_star"], "DT": c1["DT_star"], "Dm": c1["D_star"]},
+                    "(D0*, D^T*, D*) in the first Sonine approximation. (n2), (n3), (5)"))
+    try:
+        second = importlib.import_module("derivations.second_sonine")
+    except ModuleNotFoundError:
+        second = None
+    if second is not None:
+        c2 = second.coefficients(d)
+        sources += ["derivations/collision_integrals.py", "derivations/second_sonine.py"]
+        orders.append(2)
+        fns.append(emit("transport_sonine2", list(STATE),
+                        {"D0": c2["D0_star"], "DT": c2["DT_star"], "Dm": c2["D_star"]},
+                        "(D0*, D^T*, D*) in the second Sonine approximation. (a1)-(a12)"))
+    return fns, orders, sources
+
+
+def digest(paths: list[str]) -> str:
+    h = hashlib.sha256()
+    for rel in sorted(set(paths) | {"tools/regenerate.py", "derivations/symbols.py",
+                                     "tools/templates/dimension_module.py.j2"}):
+        h.update(rel.encode())
+        h.update((ROOT / rel).read_bytes())
+    return h.hexdigest()
+
+
+def render_all() -> dict[Path, str]:
+    """{path: source} for every generated module."""
+    from derivations.closures import CLOSURES
+
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), keep_trailing_newline=True,
+                             undefined=jinja2.StrictUndefined)
+    template = env.get_template("dimension_module.py.j2")
+    out: dict[Path, str] = {}
+    for d in sorted(CLOSURES):
+        fns, orders, sources = dimension_functions(int(d))
+        out[GENERATED / f"kernels_d{d}.py"] = template.render(
+            d=d, closure_name=CLOSURES[d].name, functions=fns, orders=orders,
+            sources=sources, digest=digest(sources), fields=FIELDS,
+            has_mu0=CLOSURES[d].mu0_excess is not None,
+        )
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m tools.regenerate", description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="exit 1 if generated/ is stale; write nothing")
+    args = parser.parse_args(argv)
+    if os.environ.get("PYTHONHASHSEED") != "0":
+        env = dict(os.environ, PYTHONHASHSEED="0")
+        return subprocess.call([sys.executable, "-m", "tools.regenerate", *(argv or sys.argv[1:])],
+                               cwd=ROOT, env=env)
+    sys.path.insert(0, str(ROOT))
+    stale = []
+    for path, text in render_all().items():
+        current = path.read_text() if path.exists() else None
+        if current != text:
+            stale.append(path.relative_to(ROOT))
+            if not args.check:
+                path.write_text(text)
+    if args.check:
+        for p in stale:
+            print(f"stale: {p}")
+        return 1 if stale else 0
+    print(f"regenerated {len(stale)} module(s)" + (": " + ", ".join(map(str, stale)) if stale else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
