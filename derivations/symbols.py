@@ -57,4 +57,5 @@ def theta(gamma_: sp.Expr = gamma, mass_ratio: sp.Expr = M) -> sp.Expr:
 
 def sphere_prefactor(d_: sp.Expr = d) -> sp.Expr:
     """pi^((d-1)/2) / Gamma(d/2): the solid-angle factor recurring in (n4)-(n6), (a10)-(a12)."""
+    d_ = sp.sympify(d_)  # a Python int would turn (d-1)/2 and d/2 into floats
     return sp.pi ** ((d_ - 1) / 2) / sp.gamma(d_ / 2)

@@ -2,7 +2,7 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: a361d4acba4a73c6e220f49817a951366f4565b640a0e88062454eb900c5d47c
+# sources-sha256: d1a24403febbff85c3f96ce95d3a3e096855ef3e151a6dd44f5a809589bbea0c
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0)).
 
