@@ -1,0 +1,101 @@
+"""What accuracy costs in time: ``python -m tools.bench_theory [--n N]``.
+
+Times, in one run, the generated chain (closures -> gamma -> d gamma/d phi -> D0*, D*, D^T*
+-> Lambda) for every Sonine order against a plain baseline: the same formulas lambdified
+by SymPy to numpy, with gamma solved per point by scipy.optimize.brentq. Prints
+evaluations per second per core and the ratio, plus how far order N moves Lambda from
+order N-1 (what the extra time buys).
+"""
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+
+def _points(n: int, seed: int = 0):
+    rng = np.random.default_rng(seed)
+    return (10 ** rng.uniform(-1, 1.5, n), 10 ** rng.uniform(-0.5, 0.7, n),
+            rng.uniform(0, 0.5, n), rng.uniform(0.3, 1.0, n))
+
+
+def _baseline(order: int):
+    """Lambda(M, omega, phi, alpha) from sympy.lambdify (numpy) + brentq per point."""
+    import sympy as sp
+    from scipy.optimize import brentq
+
+    from derivations import closures, equation_of_state as eos, first_sonine, temperature_ratio as tr
+    from derivations import thermal_diffusion_factor as tdf
+    from derivations.symbols import M, STATE, alpha, alpha0, chi, chi0, gamma, omega, phi
+
+    d = sp.Integer(3)
+    cl = closures.CLOSURES[3]
+    coeffs = first_sonine.coefficients(d) if order == 1 else __import__(
+        "derivations.second_sonine", fromlist=["x"]).coefficients(d)
+    lam = tdf.thermal_diffusion_factor().subs({
+        tdf.p: eos.pressure(d), tdf.b: eos.beta(d), tdf.D0: coeffs["D0_star"],
+        tdf.D: coeffs["D_star"], tdf.DT: coeffs["DT_star"], tdf.g: 0})
+    f_clo = sp.lambdify((phi, omega), [cl.chi, cl.dchi, cl.chi0, cl.dchi0, cl.dmu0], "numpy")
+    f_res = sp.lambdify((gamma, M, omega, alpha, alpha0, chi, chi0), tr.residual(d), "numpy")
+    f_dg = sp.lambdify(STATE[:2] + (alpha, alpha0, gamma) + STATE[7:11], tr.dgamma_dphi(d), "numpy")
+    f_lam = sp.lambdify(STATE, lam, "numpy")
+
+    def evaluate(Mv, wv, pv, av):
+        out = np.empty(Mv.size)
+        for i in range(Mv.size):
+            c, dc, c0, dc0, dm = f_clo(pv[i], wv[i])
+            lo = Mv[i] * (1 + av[i]) / (1 + 2 * Mv[i] - av[i])
+            hi = 2 * lo + 1
+            while f_res(hi, Mv[i], wv[i], av[i], av[i], c, c0) < 0:
+                hi *= 2
+            g = brentq(f_res, lo, hi, args=(Mv[i], wv[i], av[i], av[i], c, c0), xtol=1e-14, rtol=1e-14)
+            dg = f_dg(Mv[i], wv[i], av[i], av[i], g, c, dc, c0, dc0)
+            out[i] = f_lam(Mv[i], wv[i], pv[i], av[i], av[i], g, dg, c, dc, c0, dc0, dm)
+        return out
+
+    return evaluate
+
+
+def _time(fn, repeat: int = 3) -> float:
+    best = np.inf
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--n", type=int, default=200_000, help="points for the generated kernel")
+    ap.add_argument("--n-baseline", type=int, default=2_000, help="points for the baseline")
+    args = ap.parse_args(argv)
+
+    import granseg
+
+    Mv, wv, pv, av = _points(args.n)
+    orders = granseg.kernels.orders(3)
+    print(f"{'order':>5} {'granseg [eval/s]':>18} {'baseline [eval/s]':>18} {'ratio':>8} {'agree':>9}")
+    previous = None
+    for order in orders:
+        run = lambda: granseg.thermal_diffusion_factor(M=Mv, omega=wv, phi=pv, alpha=av, order=order)  # noqa: E731
+        run()  # compile / load cache
+        t_k = _time(run)
+        base = _baseline(order)
+        nb = args.n_baseline
+        t_b = _time(lambda: base(Mv[:nb], wv[:nb], pv[:nb], av[:nb]), repeat=1)
+        lam = run()
+        agree = np.max(np.abs(base(Mv[:200], wv[:200], pv[:200], av[:200]) - lam[:200]) / (1 + np.abs(lam[:200])))
+        rate_k, rate_b = args.n / t_k, nb / t_b
+        print(f"{order:>5} {rate_k:>18.3e} {rate_b:>18.3e} {rate_k / rate_b:>8.0f} {agree:>9.1e}")
+        if previous is not None:
+            shift = np.median(np.abs(lam - previous))
+            print(f"      order {order} vs {order - 1}: median |delta Lambda| = {shift:.3g}; "
+                  f"time per point x{t_k / t_prev:.2f}")
+        previous, t_prev = lam, t_k
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
