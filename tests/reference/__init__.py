@@ -1,0 +1,1 @@
+"""Independent reference computations used by the tests (not part of the granseg package)."""
