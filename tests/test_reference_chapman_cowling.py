@@ -30,17 +30,17 @@ def rel(a, b):
 # --------------------------------------------------------------------------------------
 @pytest.mark.parametrize("M1", [0.5, 0.01, 1 / 6, 0.75, 0.99])
 def test_cc_brackets_equal_their_definition(M1):
-    """C&C §9.8 Omega-integral expressions for the five brackets vs direct quadrature of the
-    bracket definition (C&C §4.4) with the rigid-sphere collision rule: agree to ~1e-13."""
+    """C&C ch. 9 Omega-integral expressions for the five brackets vs direct quadrature of the
+    bracket definition (C&C ch. 4) with the rigid-sphere collision rule: agree to ~1e-13."""
     closed, quad = cc.brackets(M1), cc.numerical_brackets(M1)
     for name in ("a00", "a01", "a11", "h0", "h1"):
         assert rel(getattr(quad, name), float(getattr(closed, name))) < 1e-11, name
 
 
 def test_simple_gas_bracket_and_thermal_conductivity():
-    """Same-species limit: [S1 C, S1 C]' + [S1 C1, S1 C2]'' = 4 Omega^(2)(2) (C&C §9.3), which
+    """Same-species limit: [S1 C, S1 C]' + [S1 C1, S1 C2]'' = 4 Omega^(2)(2) (C&C ch. 9), which
     with the gas function a_g of the reference gives the textbook rigid-sphere first
-    approximation [λ]_1 = (75/64)(k/σ^2)(kT/(π m))^(1/2) (C&C §10.2)."""
+    approximation [λ]_1 = (75/64)(k/σ^2)(kT/(π m))^(1/2) (C&C ch. 10)."""
     b = cc.brackets(mp.mpf(1) / 2)
     assert rel(b.a11 + b.h1, 4 * cc.omega_ratio(2, 2)) < 1e-35
     # units sigma = m = T = n = k = 1, dilute: a_g = sqrt(2) (15/16) / Omega22,
@@ -61,7 +61,7 @@ def test_transfer_source_equals_quadrature(M1):
 
 def test_mechanically_equivalent_transfer_is_enskog_heat_conduction_source():
     """M = ω = 1: total ∇T source = (C^2 - 5/2)(1 + 12 φ chi/5), i.e. s0 = 0 and
-    s1 = -(1 + (3/5) b n chi), b n = 4 φ: Enskog's dense-gas factor (C&C §16.41)."""
+    s1 = -(1 + (3/5) b n chi), b n = 4 φ: Enskog's dense-gas factor (C&C ch. 16)."""
     for phi in PHIS[1:]:
         s0, s1 = cc.sources(1, 1, phi)["DT_star"]
         assert abs(s0) < mp.mpf(10) ** -35
@@ -129,7 +129,7 @@ def test_lorentz_second_over_first_is_13_over_12():
 
 def test_lorentz_exact_value_32_over_9pi():
     """Exact Lorentz rigid-sphere diffusion D = λ<v>/3, λ = 1/(n π σ12^2), <v> = (8kT/π m0)^(1/2)
-    (C&C §10.5), over the first approximation (3/(8 n σ12^2))(kT/2π m0)^(1/2): 32/(9π) = 1.1318.
+    (C&C ch. 10), over the first approximation (3/(8 n σ12^2))(kT/2π m0)^(1/2): 32/(9π) = 1.1318.
     The Sonine sequence rises monotonically to it from below (variational principle)."""
     exact_over_first = (mp.mpf(1) / 3 / mp.pi * mp.sqrt(8 / mp.pi)) / (mp.mpf(3) / 8 * mp.sqrt(1 / (2 * mp.pi)))
     assert rel(exact_over_first, 32 / (9 * mp.pi)) < 1e-35
@@ -142,7 +142,7 @@ def test_lorentz_exact_value_32_over_9pi():
 
 def test_lorentz_thermal_diffusion():
     """M -> 0, φ = 0: the ∇T source is C0^2 - 3/2; the exact Lorentz solution gives
-    D^T/D0 = 1/2 (the rigid-sphere Lorentzian thermal-diffusion factor, C&C §10.5); the
+    D^T/D0 = 1/2 (the rigid-sphere Lorentzian thermal-diffusion factor, C&C ch. 10); the
     second approximation of the reference gives 8/13, which the Lorentz Sonine sequence
     reproduces at N = 2 and which converges to 1/2 as N grows."""
     src = (-mp.mpf(3) / 2, 1)
@@ -186,11 +186,11 @@ def test_dropping_the_gas_coupling_breaks_mechanical_equivalence():
 
 
 def test_self_diffusion_second_approximation_factor():
-    """Rigid-sphere self-diffusion: Δ = a01^2/(a00 a11) = 1/(4 · 59/4) = 1/59, so
-    [D11]_2 = [D11]_1/(1 - Δ) = (59/58) [D11]_1 = 1.01724 [D11]_1 — the classical second
-    approximation of C&C §9.81/§10.2 ([D]_2 for rigid spheres ≈ 1.017 [D]_1; the converged
-    Sonine value, ≈ 1.019, lies above, consistent with monotone convergence).  It is
-    independent of density in the Enskog theory (both orders scale as 1/chi)."""
+    """Rigid-sphere self-diffusion (M = ω = 1): C&C's second-approximation Δ (ch. 9-10)
+    = a01^2/(a00 a11) = 1/(4 · 59/4) = 1/59, so [D11]_2 = [D11]_1/(1 - Δ) = (59/58) [D11]_1
+    = 1.01724 [D11]_1: the classical ~1.7 % second-approximation correction to rigid-sphere
+    self-diffusion (higher approximations raise it further, to about 1.019).  In Enskog
+    theory both orders scale as 1/chi, so the factor is the same at every density."""
     assert cc.dilute_D0_ratio(mp.mpf(1) / 2) == mp.mpf(59) / 58
     for phi in PHIS:
         r = cc.reduced_coefficients(1, 1, phi, 2)["D0_star"] / cc.reduced_coefficients(1, 1, phi, 1)["D0_star"]

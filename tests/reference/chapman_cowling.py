@@ -5,15 +5,18 @@ second Sonine coefficients, built only from classical kinetic theory:
 
 * the Chapman–Cowling bracket integrals of a binary mixture expressed through the
   Omega integrals (Chapman & Cowling, "The Mathematical Theory of Non-Uniform Gases",
-  3rd ed., ch. 9, §9.8; the same expressions are tabulated by Mason, J. Chem. Phys. 22,
+  3rd ed. (1970), ch. 9; the same expressions are tabulated by Mason, J. Chem. Phys. 22,
   169 (1954), and Hirschfelder–Curtiss–Bird, ch. 7), evaluated for rigid elastic spheres;
-* the Enskog equation for dense mixtures (Thorne's extension, Chapman & Cowling §16.9),
+* the Enskog equation for dense mixtures (Thorne's extension, Chapman & Cowling ch. 16),
   with the density-gradient force in its *revised* Enskog form (van Beijeren & Ernst,
   Physica 68, 437 (1973); López de Haro, Cohen & Kincaid, J. Chem. Phys. 78, 2746 (1983);
   tracer case: López de Haro & Cohen, J. Chem. Phys. 80, 408 (1984)), i.e. the gradient of
   the intruder's chemical potential at constant T;
 * the equilibrium closures of the paper: chi (7.2) Carnahan–Starling, chi0 (7.3)
   Boublik/BMCSL in the tracer limit, mu0 (7.4), transcribed here again (not imported).
+
+Citations of C&C are by chapter of the 3rd edition (1970); every formula used is also
+re-derived or re-checked numerically here (see the self-tests), so none rests on a citation.
 
 Nothing here imports or reads ``derivations/collision_integrals.py`` or
 ``derivations/second_sonine.py``; it does not import ``derivations`` at all.
@@ -25,11 +28,11 @@ calM0 = M1 = m0/(m0+m), calM = M2 = m/(m0+m)  (Chapman–Cowling's M1, M2 with 1
 scaled peculiar velocities C0 = V (m0/2T)^(1/2), C = V (m/2T)^(1/2),
 Sonine polynomials S^(0)(x) = 1, S^(1)(x) = 5/2 - x  (index 3/2).
 
-Brackets (C&C §4.4): for functions F, G of the tracer velocity,
+Brackets (C&C ch. 4): for functions F, G of the tracer velocity,
     [F, G]'_01  = (1/(2 n0 n)) ∫∫∫ f0 f (F_0 - F_0')(G_0 - G_0') sigma12^2 (k·g) Θ(k·g) dk dv0 dv,
 and with F on the gas, G on the tracer,
     [F, G]''_01 = (1/(2 n0 n)) ∫∫∫ f0 f (F - F')(G_0 - G_0') sigma12^2 (k·g) Θ(k·g) dk dv0 dv.
-For rigid spheres (C&C §9.8; Omega^(l)(r) = ((r+1)!/2) [1 - (1+(-1)^l)/(2(l+1))]
+For rigid spheres (C&C ch. 9; Omega^(l)(r) = ((r+1)!/2) [1 - (1+(-1)^l)/(2(l+1))]
 pi sigma12^2 (T/(2 pi mu))^(1/2), mu the reduced mass), in units of Omega^(1)(1):
     a00 = [C0, C0]'                = 8 M2 Ω11
     a01 = [S1 C0, C0]'             = -8 M2^2 (Ω12 - 5/2 Ω11)
@@ -48,7 +51,7 @@ gamma = 1), the vector part of the Chapman–Enskog equation is
                               + [s0_T + s1_T S1(C0^2)] ∇ln T }
       = -n0 n chi0 ( I'_01(Φ0) + I''_01(Φ_gas) ),
 
-where (my derivation of the classical Enskog/Thorne collisional-transfer terms, C&C §16.9,
+where (my derivation of the classical Enskog/Thorne collisional-transfer terms, C&C ch. 16,
 reproduced so that it can be checked):
 * kinetic part: ∇ln f0^(0) gives ∇ln n0 + (C0^2 - 3/2)∇ln T; the Euler acceleration
   ∂t u = -∇p/ρ gives -(m0/(ρT))∇p = -M β ∇ln n - M p* ∇ln T, with p* = 1 + 4 φ chi
@@ -64,9 +67,9 @@ reproduced so that it can be checked):
   (= (4π/3) n sigma12^3 chi0).  Hence
       s0_T = 1 - M p* + κ M1,        s1_T = -(1 + (6/5) κ M1 M2).
   For mechanically equivalent particles the total is (C^2 - 5/2)(1 + 12 φ chi/5), the
-  classical Enskog heat-conduction source (C&C §16.41, factor 1 + (3/5) b n chi, b n = 4 φ).
+  classical Enskog heat-conduction source (C&C ch. 16, factor 1 + (3/5) b n chi, b n = 4 φ).
 * coupling to the gas's own heat-conduction function (tracer limit: the gas is the pure
-  Enskog gas).  First Sonine (one polynomial, C&C §7.51 and §16.4):
+  Enskog gas).  First Sonine (one polynomial, C&C ch. 7 and ch. 16):
       Φ_gas = a_g S1(C^2) C·∇ln T,  a_g = (2T/m)^(1/2) (15/16) (1 + 12 φ chi/5) / (n chi Ω22_gas),
   which reproduces [λ]_1 = (75/64 sigma^2)(k T/π m)^(1/2) k for the dilute gas.
   The gas has no first-order response to ∇n (elastic) nor to ∇n0 (tracer limit).
@@ -122,7 +125,7 @@ SONINE_NORMS = (mp.mpf(3) / 2, mp.mpf(15) / 4)  # exact binary fractions
 def omega_ratio(l: int, r: int) -> mp.mpf:
     """Rigid-sphere Omega^(l)(r) / Omega^(1)(1).
 
-    C&C §9.8 (rigid spheres, their §10.4):  phi^(l) = π sigma12^2 [1 - (1+(-1)^l)/(2(l+1))]
+    C&C ch. 9-10:  phi^(l) = π sigma12^2 [1 - (1+(-1)^l)/(2(l+1))]
     and ∫_0^∞ e^{-g^2} g^{2r+3} dg = (r+1)!/2, so Omega^(l)(r) = ((r+1)!/2) phi^(l)/(π sigma12^2) Omega^(1)(1).
     """
     return mp.factorial(r + 1) / 2 * (1 - mp.mpf(1 + (-1) ** l) / (2 * (l + 1)))
@@ -130,7 +133,7 @@ def omega_ratio(l: int, r: int) -> mp.mpf:
 
 @dataclass(frozen=True)
 class Brackets:
-    """Tracer-gas brackets in units of Omega^(1)(1)_{01} (C&C §9.8), M1 = calM0, M2 = calM."""
+    """Tracer-gas brackets in units of Omega^(1)(1)_{01} (C&C ch. 9), M1 = calM0, M2 = calM."""
 
     a00: mp.mpf
     a01: mp.mpf
@@ -141,7 +144,7 @@ class Brackets:
 
 @_hp
 def brackets(M1, M2=None, om=omega_ratio) -> Brackets:
-    """C&C §9.8 bracket expressions for a binary mixture (species 1 = tracer), general Omegas.
+    """C&C ch. 9 bracket expressions for a binary mixture (species 1 = tracer), general Omegas.
 
     ``M1`` = m0/(m0+m); ``M2`` defaults to 1 - M1 (pass both to take limits exactly).
     ``om(l, r)`` returns Omega^(l)(r)/Omega^(1)(1) (rigid spheres by default).
@@ -160,7 +163,7 @@ def brackets(M1, M2=None, om=omega_ratio) -> Brackets:
 
 @_hp
 def dilute_D0_ratio(M1, M2=None) -> mp.mpf:
-    """[D12]_2/[D12]_1 in the tracer limit: 1/(1 - a01^2/(a00 a11)) (C&C §9.81, Mason 1954)."""
+    """[D12]_2/[D12]_1 in the tracer limit: 1/(1 - a01^2/(a00 a11)) (C&C ch. 9, Mason 1954)."""
     b = brackets(M1, M2)
     return 1 / (1 - b.a01**2 / (b.a00 * b.a11))
 
@@ -403,7 +406,7 @@ def _S1C(C):
 
 
 def numerical_brackets(M1: float) -> Brackets:
-    """The five brackets of :func:`brackets`, from their definition (C&C §4.4) by quadrature.
+    """The five brackets of :func:`brackets`, from their definition (C&C ch. 4) by quadrature.
 
     Independent of the C&C Omega-integral expressions; divided by Omega^(1)(1) = π (2π μ)^(-1/2).
     """
@@ -428,7 +431,7 @@ def numerical_brackets(M1: float) -> Brackets:
 def numerical_transfer_source(M1: float) -> tuple[float, float]:
     """(s0, s1)/κ of the collisional transfer of the gas temperature, by quadrature.
 
-    From the first-order Enskog operator (C&C §16.9): expanding f(v, r ∓ sigma12 k) in the gain
+    From the first-order Enskog operator (C&C ch. 16): expanding f(v, r ∓ sigma12 k) in the gain
     and loss terms, the ∇ln T part of the tracer source is
         sigma12^3 chi0 n f0(v0) ∫dv f(v)/n ∫_{k·g>0} (k·g) k (W'^2 + W^2 - 3) dk · ∇ln T,
     W^2 = m V^2/(2T) for the gas partner (W' after the collision).  Projected on S_q(C0^2) C0
