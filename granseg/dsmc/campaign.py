@@ -1,0 +1,80 @@
+"""Campaigns: run every point of one or more scenes, on local processes or a Dask cluster.
+
+Points are independent runs (each with its own seed), so the campaign is an embarrassingly
+parallel map: concurrent.futures.ProcessPoolExecutor by default, a Dask distributed
+Client when a scheduler address (tcp://host:port) is given. Each worker renders/loads its
+kernels from the shared cache directory, so only the first run of a spec compiles.
+"""
+from __future__ import annotations
+
+import concurrent.futures as cf
+import multiprocessing
+import os
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Sequence
+
+from .scene import Scene, load_scene
+from .simulate import Result, simulate
+
+
+def expand(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]",
+           overrides: Mapping[str, Any] | None = None) -> list[Scene]:
+    """All single-point scenes of `scenes` (one scene or a list of them)."""
+    if isinstance(scenes, (Scene, str, Path, Mapping)):
+        scenes = [scenes]
+    out: list[Scene] = []
+    for s in scenes:
+        out.extend(load_scene(s, overrides).points())
+    return out
+
+
+def _run_point(raw: dict[str, Any], out: str | None, resume: bool) -> Result:
+    return simulate(raw, out=out, resume=resume, progress=False)
+
+
+def run_campaign(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]", *,
+                 overrides: Mapping[str, Any] | None = None, scheduler: str | None = None,
+                 workers: int | None = None, out: "str | Path | None" = None,
+                 resume: bool = False, progress: bool = True) -> list[Result]:
+    """Run every point of `scenes`; results in point order.
+
+    scheduler: a Dask scheduler address (``tcp://...``) or a distributed.Client; None runs
+    on local processes (``workers`` of them, default min(points, cpu count)).
+    """
+    points = expand(scenes, overrides)
+    payloads = [p.to_dict() for p in points]
+    out_s = None if out is None else str(out)
+    if scheduler is not None:
+        return _run_dask(payloads, scheduler, out_s, resume)
+    n = workers or min(len(points), os.cpu_count() or 1)
+    if n <= 1 or len(points) == 1:
+        return [simulate(p, out=out_s, resume=resume, progress=progress) for p in payloads]
+    ctx = multiprocessing.get_context("spawn")  # no fork of a process holding LLVM/threads
+    with cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx) as pool:
+        futs = [pool.submit(_run_point, p, out_s, resume) for p in payloads]
+        _progress(futs, progress)
+        return [f.result() for f in futs]
+
+
+def _progress(futs: Iterable[cf.Future], enabled: bool) -> None:
+    if not enabled:
+        return
+    from tqdm import tqdm
+    import sys
+    futs = list(futs)
+    for _ in tqdm(cf.as_completed(futs), total=len(futs), desc="campaign", unit="point",
+                  file=sys.stderr, delay=3.0, leave=False):
+        pass
+
+
+def _run_dask(payloads: list[dict[str, Any]], scheduler: Any, out: str | None,
+              resume: bool) -> list[Result]:
+    from distributed import Client
+
+    client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
+    try:
+        futs = client.map(_run_point, payloads, out=out, resume=resume, pure=False)
+        return client.gather(futs)
+    finally:
+        if client is not scheduler:
+            client.close()

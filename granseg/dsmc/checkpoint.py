@@ -1,0 +1,41 @@
+"""Checkpoints: the complete state of a run at a block boundary, in one .npz file.
+
+Contents (format 1): every particle array (v, tg, v0, t0, r0), the xoshiro256+ state
+``rng`` (uint64[4]), the NTC remainders and majorants ``carry``, the counters ``counts``,
+the step and block indices, every recorded sample ``ts_*``, and the scene as JSON. Since
+the kernels draw all their randomness from ``rng``, resuming from a checkpoint continues
+the very same trajectory: a resumed run is bit-identical to an uninterrupted one.
+Writes are atomic (temporary file + os.replace), so an interrupted write leaves the
+previous checkpoint intact.
+"""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+FORMAT = 1
+
+
+def save(path: Path, arrays: dict[str, np.ndarray], scene: dict[str, Any]) -> None:
+    """Atomically write the state `arrays` and the `scene` they belong to."""
+    path = Path(path)
+    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
+    with open(tmp, "wb") as fh:
+        np.savez(fh, _format=np.int64(FORMAT),
+                 _scene=np.array(json.dumps(scene, sort_keys=True)), **arrays)
+    os.replace(tmp, path)
+
+
+def load(path: Path, scene: dict[str, Any]) -> dict[str, np.ndarray]:
+    """The arrays of a checkpoint; ValueError if it belongs to another scene or format."""
+    with np.load(Path(path), allow_pickle=False) as z:
+        if int(z["_format"]) != FORMAT:
+            raise ValueError(f"{path}: checkpoint format {int(z['_format'])}, expected {FORMAT}")
+        if json.loads(str(z["_scene"])) != json.loads(json.dumps(scene, sort_keys=True)):
+            raise ValueError(f"{path}: checkpoint belongs to a different scene; "
+                             "remove it or run without --resume")
+        return {k: z[k].copy() for k in z.files if not k.startswith("_")}

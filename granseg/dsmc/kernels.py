@@ -1,0 +1,115 @@
+"""Specialized DSMC kernels: render the jinja2 template for the operators a scene needs.
+
+The scene decides which operators exist (``operators_for``); the template emits a module
+containing only those (no thermostat code for free cooling, no streaming unless D0 is
+observed, no chi factor when dilute, no intruder loop without intruders, no energy tally
+without the cooling-rate observable). The rendered source is written once, under a name
+that is the hash of its text, to ``$GRANSEG_CACHE`` (default ``~/.cache/granseg``) and
+imported from there, so numba's ``cache=True`` reuses the machine code across processes.
+"""
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import sys
+import threading
+from dataclasses import dataclass
+from pathlib import Path
+from types import ModuleType
+
+import jinja2
+
+from .scene import Scene
+
+_TEMPLATES = Path(__file__).with_name("templates")
+_LOCK = threading.Lock()
+_LOADED: dict[str, ModuleType] = {}
+
+
+@dataclass(frozen=True)
+class KernelSpec:
+    """The switches of the template; equal specs share one compiled kernel."""
+
+    d: int
+    thermostat: bool
+    intruders: bool
+    positions: bool
+    dense: bool
+    energy_loss: bool
+
+    @property
+    def operators(self) -> list[str]:
+        ops = ["gas_gas_collisions"]
+        if self.dense:
+            ops.append("enskog_chi")
+        if self.thermostat:
+            ops.append("thermostat_kicks")
+        if self.intruders:
+            ops.append("intruder_gas_collisions")
+        if self.positions:
+            ops.append("intruder_streaming")
+        if self.energy_loss:
+            ops.append("energy_loss_tally")
+        return ops
+
+    @property
+    def key(self) -> str:
+        return f"d{self.d}_" + "_".join(self.operators)
+
+
+def spec_for(scene: Scene) -> KernelSpec:
+    """Which operators the scene calls for."""
+    sy, ef, ob = scene.system(), scene["effects"], scene["observables"]
+    heated = ef["thermostat"] and not (sy["alpha"] == 1.0)  # xi^2 = zeta T/m = 0 at alpha = 1
+    intruders = (ob["gamma"] or ob["D0"]) and scene["budget"]["intruders"] > 0
+    return KernelSpec(
+        d=int(sy["d"]),
+        thermostat=bool(heated),
+        intruders=bool(intruders),
+        positions=bool(ob["D0"] and intruders),
+        dense=bool(ef["dense"] and sy["phi"] > 0),
+        energy_loss=bool(ob["cooling_rate"]),
+    )
+
+
+def render(spec: KernelSpec) -> str:
+    """The kernel module's source for this spec."""
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(_TEMPLATES)),
+        trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
+        undefined=jinja2.StrictUndefined,
+    )
+    return env.get_template("kernel.py.j2").render(
+        key=spec.key, operators=spec.operators, **spec.__dict__)
+
+
+def cache_dir() -> Path:
+    """Where rendered kernels (and numba's cache of them) live."""
+    root = os.environ.get("GRANSEG_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"), "granseg")
+    path = Path(root) / "dsmc_kernels"
+    path.mkdir(parents=True, exist_ok=True)
+    return path
+
+
+def load(spec: KernelSpec) -> ModuleType:
+    """Render (if needed), write (once, atomically) and import the kernel module for spec."""
+    source = render(spec)
+    digest = hashlib.sha256(source.encode()).hexdigest()[:16]
+    modname = f"granseg_dsmc_kernel_{digest}"
+    with _LOCK:
+        if modname in _LOADED:
+            return _LOADED[modname]
+        path = cache_dir() / f"{modname}.py"
+        if not path.exists() or path.read_text() != source:
+            tmp = path.with_suffix(f".tmp{os.getpid()}_{threading.get_ident()}")
+            tmp.write_text(source)
+            os.replace(tmp, path)
+        spec_ = importlib.util.spec_from_file_location(modname, path)
+        module = importlib.util.module_from_spec(spec_)
+        sys.modules[modname] = module
+        spec_.loader.exec_module(module)
+        module.SOURCE_PATH = str(path)
+        _LOADED[modname] = module
+        return module

@@ -1,0 +1,265 @@
+"""Scenes: a validated description of one DSMC run (or a sweep of runs).
+
+A scene is a TOML file (or an equivalent dict) with the sections
+
+    [system]       d, M, omega, phi, alpha, alpha0 (defaults to alpha)
+    [effects]      thermostat (false = free cooling), dense (false = Boltzmann, chi = chi0 = 1)
+    [observables]  gamma, D0, cooling_rate, a2 (booleans); msd_segment, msd_fit_from (1/nu)
+    [budget]       particles, intruders, dt and durations in units of 1/nu, seed, ...
+    [sweep]        optional: lists of values for keys of [system] (cartesian product)
+
+plus the top-level ``name`` and ``description``. Unknown keys and out-of-range values raise
+ValueError naming the key and the allowed range. Times are in units of 1/nu with
+nu = n sigma^(d-1) sqrt(2 T/m) at the thermostat's target temperature (see docs/DSMC.md).
+"""
+from __future__ import annotations
+
+import copy
+import itertools
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any, Iterator, Mapping
+
+from .closures import PHI_MAX
+
+#: Defaults of every section; a key absent here is unknown.
+DEFAULTS: dict[str, dict[str, Any]] = {
+    "system": {"d": 3, "M": 1.0, "omega": 1.0, "phi": 0.0, "alpha": 1.0, "alpha0": None},
+    "effects": {"thermostat": True, "dense": True},
+    "observables": {
+        "gamma": True, "D0": False, "cooling_rate": True, "a2": True,
+        "msd_segment": 4.0, "msd_fit_from": 1.5, "subensembles": 8,
+    },
+    "budget": {
+        "particles": 20000, "intruders": 20000, "dt": 2.5e-4, "sample_every": 0.25,
+        "equilibration": 5.0, "duration": 40.0, "seed": 1, "batches": 10,
+        "checkpoint_every": 30.0,
+    },
+}
+TOP_LEVEL = {"name", "description", "sweep"} | set(DEFAULTS)
+SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
+
+
+def _check(cond: bool, key: str, allowed: str, value: Any) -> None:
+    if not cond:
+        raise ValueError(f"{key} = {value!r} is out of range; allowed: {allowed}")
+
+
+def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
+    """Range checks of one resolved parameter point (the messages name key and range)."""
+    sy, b, ob = s["system"], s["budget"], s["observables"]
+    _check(sy["d"] in (2, 3) and not isinstance(sy["d"], bool), "system.d", "2 or 3", sy["d"])
+    d = sy["d"]
+    for k in ("M", "omega"):
+        _check(_is_num(sy[k]) and sy[k] > 0, f"system.{k}", "> 0", sy[k])
+    pm = PHI_MAX[d]
+    _check(_is_num(sy["phi"]) and 0 <= sy["phi"] < pm, "system.phi",
+           f"[0, {pm}) for d = {d}", sy["phi"])
+    for k in ("alpha", "alpha0"):
+        _check(_is_num(sy[k]) and 0 < sy[k] <= 1, f"system.{k}", "(0, 1]", sy[k])
+    for k in ("thermostat", "dense"):
+        _check(isinstance(s["effects"][k], bool), f"effects.{k}", "true or false", s["effects"][k])
+    for k in ("gamma", "D0", "cooling_rate", "a2"):
+        _check(isinstance(ob[k], bool), f"observables.{k}", "true or false", ob[k])
+    for k in ("particles", "intruders", "seed", "batches", "subensembles"):
+        _check(isinstance(b.get(k, ob.get(k)), int) and not isinstance(b.get(k, ob.get(k)), bool),
+               f"{'observables' if k == 'subensembles' else 'budget'}.{k}", "an integer",
+               b.get(k, ob.get(k)))
+    _check(b["particles"] >= 2, "budget.particles", ">= 2", b["particles"])
+    needs_intruders = ob["gamma"] or ob["D0"]
+    _check(b["intruders"] >= (1 if needs_intruders else 0), "budget.intruders",
+           ">= 1 when gamma or D0 is observed, else >= 0", b["intruders"])
+    _check(b["seed"] >= 0, "budget.seed", ">= 0", b["seed"])
+    _check(b["batches"] >= 2, "budget.batches", ">= 2", b["batches"])
+    _check(ob["subensembles"] >= 2, "observables.subensembles", ">= 2", ob["subensembles"])
+    for k in ("dt", "sample_every", "checkpoint_every"):
+        _check(_is_num(b[k]) and b[k] > 0, f"budget.{k}", "> 0", b[k])
+    _check(b["dt"] <= 0.05, "budget.dt", "(0, 0.05] (units of 1/nu)", b["dt"])
+    _check(b["sample_every"] >= b["dt"], "budget.sample_every", ">= budget.dt", b["sample_every"])
+    for k in ("equilibration", "duration"):
+        _check(_is_num(b[k]) and b[k] >= 0, f"budget.{k}", ">= 0", b[k])
+    _check(b["duration"] >= b["sample_every"], "budget.duration", ">= budget.sample_every",
+           b["duration"])
+    if ob["D0"]:
+        seg, fit = ob["msd_segment"], ob["msd_fit_from"]
+        _check(_is_num(seg) and seg >= 2 * b["sample_every"], "observables.msd_segment",
+               ">= 2 * budget.sample_every", seg)
+        _check(_is_num(fit) and 0 <= fit < seg, "observables.msd_fit_from",
+               "[0, observables.msd_segment)", fit)
+        _check(seg <= b["duration"], "observables.msd_segment", "<= budget.duration", seg)
+        _check(ob["subensembles"] <= b["intruders"], "observables.subensembles",
+               "<= budget.intruders", ob["subensembles"])
+
+
+def _is_num(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A validated scene: ``spec`` holds every section with defaults filled in.
+
+    ``spec["system"]["alpha0"]`` is None when alpha0 is tied to alpha (the paper's
+    alpha0 = alpha sweeps); :meth:`system` resolves it.
+    """
+
+    name: str
+    spec: dict[str, dict[str, Any]]
+    sweep: dict[str, list[Any]] = field(default_factory=dict)
+    description: str = ""
+
+    @property
+    def is_sweep(self) -> bool:
+        return bool(self.sweep)
+
+    def __getitem__(self, section: str) -> dict[str, Any]:
+        return self.system() if section == "system" else self.spec[section]
+
+    def system(self) -> dict[str, Any]:
+        """[system] with alpha0 resolved (alpha0 = alpha when not given)."""
+        sy = dict(self.spec["system"])
+        if sy["alpha0"] is None:
+            sy["alpha0"] = sy["alpha"]
+        return sy
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"name": self.name, "description": self.description}
+        out.update(copy.deepcopy(self.spec))
+        if out["system"]["alpha0"] is None:
+            del out["system"]["alpha0"]
+        if self.sweep:
+            out["sweep"] = copy.deepcopy(self.sweep)
+        return out
+
+    def points(self) -> Iterator["Scene"]:
+        """The single-point scenes of a sweep (cartesian product, first key slowest).
+
+        Each point gets its own seed, base_seed * 1000 + index, unless the sweep is over seed.
+        """
+        if not self.sweep:
+            yield self
+            return
+        keys = list(self.sweep)
+        for i, values in enumerate(itertools.product(*(self.sweep[k] for k in keys))):
+            raw = self.to_dict()
+            raw.pop("sweep")
+            for k, val in zip(keys, values):
+                raw["budget" if k == "seed" else "system"][k] = val
+            if "seed" not in keys:
+                raw["budget"]["seed"] = self.spec["budget"]["seed"] * 1000 + i
+            label = ",".join(f"{k}={val:g}" for k, val in zip(keys, values))
+            raw["name"] = f"{self.name}[{label}]"
+            yield from_dict(raw)
+
+    def label(self) -> str:
+        """A file-system safe label of this point."""
+        return "".join(c if c.isalnum() or c in "-_.=," else "_" for c in self.name)
+
+
+def from_dict(raw: Mapping[str, Any]) -> Scene:
+    """Validate a scene dict (TOML layout) and fill in defaults."""
+    if not isinstance(raw, Mapping):
+        raise ValueError(f"a scene must be a table/dict, got {type(raw).__name__}")
+    for key in raw:
+        if key not in TOP_LEVEL:
+            raise ValueError(f"unknown key {key!r}; allowed top-level keys: {sorted(TOP_LEVEL)}")
+    spec: dict[str, dict[str, Any]] = {}
+    for section, defaults in DEFAULTS.items():
+        given = raw.get(section, {}) or {}
+        if not isinstance(given, Mapping):
+            raise ValueError(f"{section} must be a table")
+        for key in given:
+            if key not in defaults:
+                raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
+        spec[section] = {**defaults, **dict(given)}
+    sweep = dict(raw.get("sweep", {}) or {})
+    for k, v in sweep.items():
+        if k not in SWEEPABLE:
+            raise ValueError(f"unknown key 'sweep.{k}'; sweepable: {sorted(SWEEPABLE)}")
+        if not isinstance(v, (list, tuple)) or not v:
+            raise ValueError(f"sweep.{k} must be a non-empty list, got {v!r}")
+        sweep[k] = list(v)
+    sy = spec["system"]
+    for k in ("M", "omega", "phi", "alpha", "alpha0"):
+        if _is_num(sy[k]):
+            sy[k] = float(sy[k])
+    for values in itertools.product(*sweep.values()):  # every point of the sweep
+        trial = copy.deepcopy(spec)
+        for k, val in zip(sweep, values):
+            trial["budget" if k == "seed" else "system"][k] = val
+        if trial["system"]["alpha0"] is None:
+            trial["system"]["alpha0"] = trial["system"]["alpha"]
+        _validate_point(trial)
+    name = str(raw.get("name", "scene"))
+    return Scene(name=name, spec=spec, sweep=sweep, description=str(raw.get("description", "")))
+
+
+def builtin_names() -> list[str]:
+    """Names of the scenes shipped in granseg/scenes/."""
+    root = resources.files("granseg") / "scenes"
+    return sorted(p.name[:-5] for p in root.iterdir() if p.name.endswith(".toml"))
+
+
+def load_scene(scene: "str | Path | Mapping[str, Any] | Scene",
+               overrides: "Mapping[str, Any] | None" = None) -> Scene:
+    """A Scene from a path, a built-in name, a dict or a Scene, with optional dotted overrides."""
+    if isinstance(scene, Scene):
+        raw = scene.to_dict()
+    elif isinstance(scene, Mapping):
+        raw = copy.deepcopy(dict(scene))
+    else:
+        path = Path(scene)
+        if not path.suffix and not path.exists():
+            names = builtin_names()
+            if str(scene) not in names:
+                raise ValueError(f"no scene file {str(scene)!r} and no built-in scene of that "
+                                 f"name; built-ins: {names}")
+            text = (resources.files("granseg") / "scenes" / f"{scene}.toml").read_text()
+        else:
+            if not path.exists():
+                raise ValueError(f"scene file {str(path)!r} does not exist")
+            text = path.read_text()
+        try:
+            raw = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as exc:
+            raise ValueError(f"{scene}: invalid TOML: {exc}") from None
+        raw.setdefault("name", path.stem)
+    for key, value in (overrides or {}).items():
+        _set_dotted(raw, key, value)
+    return from_dict(raw)
+
+
+def _set_dotted(raw: dict[str, Any], key: str, value: Any) -> None:
+    """Set 'section.key' (or a bare key that names exactly one section's key) in raw."""
+    if "." in key:
+        section, sub = key.split(".", 1)
+    else:
+        owners = [s for s, keys in DEFAULTS.items() if key in keys]
+        if key in ("name", "description"):
+            raw[key] = value
+            return
+        if len(owners) != 1:
+            raise ValueError(f"unknown key {key!r} in --set; use section.key with section in "
+                             f"{sorted(DEFAULTS)}")
+        section, sub = owners[0], key
+    if section == "sweep":
+        if sub not in SWEEPABLE:
+            raise ValueError(f"unknown key 'sweep.{sub}'; sweepable: {sorted(SWEEPABLE)}")
+    elif section not in DEFAULTS or sub not in DEFAULTS[section]:
+        raise ValueError(f"unknown key '{section}.{sub}'")
+    raw.setdefault(section, {})
+    raw[section][sub] = value
+    if section == "system" and sub in raw.get("sweep", {}):
+        raw["sweep"].pop(sub)  # an explicit value replaces the sweep over that key
+        if not raw["sweep"]:
+            raw.pop("sweep")
+
+
+def parse_value(text: str) -> Any:
+    """A --set value: TOML scalar or array syntax, else the bare string."""
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text
