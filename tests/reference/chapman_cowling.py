@@ -5,8 +5,9 @@ second Sonine coefficients, built only from classical kinetic theory:
 
 * the Chapman–Cowling bracket integrals of a binary mixture expressed through the
   Omega integrals (Chapman & Cowling, "The Mathematical Theory of Non-Uniform Gases",
-  3rd ed. (1970), ch. 9; the same expressions are tabulated by Mason, J. Chem. Phys. 22,
-  169 (1954), and Hirschfelder–Curtiss–Bird, ch. 7), evaluated for rigid elastic spheres;
+  3rd ed. (1970), ch. 9; the paper's reference for the elastic limit is Mason 1954, whose second
+  approximations for mixtures are built from the same brackets), evaluated for rigid
+  elastic spheres and checked here against quadrature of the bracket definitions;
 * the Enskog equation for dense mixtures (Thorne's extension, Chapman & Cowling ch. 16),
   with the density-gradient force in its *revised* Enskog form (van Beijeren & Ernst,
   Physica 68, 437 (1973); López de Haro, Cohen & Kincaid, J. Chem. Phys. 78, 2746 (1983);
@@ -93,7 +94,7 @@ gas's heat-conduction function with one polynomial — the "second approximation
 
 What follows from this structure (tested in tests/test_reference_chapman_cowling.py):
 D0 and D need only a00, a01, a11, so D0*[2]/D0*[1] = D*[2]/D*[1] = 1/(1 - a01^2/(a00 a11)),
-independent of φ, omega, and D0* ∝ 1/chi0 at every order.
+a function of M only (not of φ or omega), and D0* ∝ 1/chi0 at every order.
 """
 from __future__ import annotations
 
