@@ -4,9 +4,29 @@ Theory (Garzó & Vega Reyes): the temperature ratio, the diffusion coefficients 
 D^T* in the first and second Sonine approximations and the thermal diffusion factor
 Lambda, evaluated by numba kernels generated from SymPy derivations (derivations/ ->
 generated/). SymPy is never imported at run time.
+
+    coefficients, thermal_diffusion_factor   theory at given parameters
+    phase_diagram                            BNE/RBNE boundary Lambda = 0
+    simulate                                 DSMC of the Enskog(-Lorentz) equation for a scene
 """
 from .coefficients import COEFFICIENT_FIELDS, TransportCoefficients, coefficients
 from .thermal_diffusion import thermal_diffusion_factor
 
-__all__ = ["COEFFICIENT_FIELDS", "TransportCoefficients", "coefficients", "thermal_diffusion_factor"]
+__all__ = ["COEFFICIENT_FIELDS", "TransportCoefficients", "coefficients", "phase_diagram",
+           "simulate", "thermal_diffusion_factor"]
 __version__ = "0.1.0"
+
+# Heavier parts load on first use, so that `import granseg` stays fast.
+_LAZY = {"phase_diagram": ("granseg.phase_diagram", "phase_diagram"),
+         "simulate": ("granseg.dsmc", "simulate")}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        module, attr = _LAZY[name]
+        value = getattr(importlib.import_module(module), attr)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'granseg' has no attribute {name!r}")
