@@ -1,0 +1,229 @@
+"""BNE/RBNE phase diagrams: figures ``fig3``, ``fig4``, ``fig5``, ``fig6`` and ``granseg phase``.
+
+Each figure overlays the Lambda = 0 boundaries of several approximations (from
+:func:`granseg.phase_diagram.phase_diagram`), shades the regions of the most accurate one
+available and labels them by the computed sign of Lambda. The window (the paper does not
+print its axes) is sigma0/sigma in [0.5, 5], m0/m in [0.1, 100] on a log axis.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..phase_diagram import PhaseDiagram, phase_diagram
+from ._common import (SONINE1, SONINE1_NO_DGAMMA, SONINE2, FigureResult, agg_figure, finish,
+                      has_order, note_missing, order_missing, save_png, write_csv)
+
+OMEGA_RANGE = (0.5, 5.0)
+M_RANGE = (0.1, 100.0)
+GRID = (400, 400)
+#: omega values at which the figures report the boundary M (their key numbers).
+KEY_OMEGAS = (2.0, 3.0)
+
+
+@dataclass(frozen=True)
+class Curve:
+    """One approximation of a phase-diagram figure."""
+
+    name: str
+    order: int
+    dgamma: bool = True
+    equipartition: bool = False
+    alpha: float | None = None  # None: the figure's alpha
+    style: tuple = ()
+
+    def kw(self) -> dict:
+        return dict(order=self.order, dgamma=self.dgamma, equipartition=self.equipartition)
+
+
+_DOTTED = (("color", "C2"), ("ls", ":"), ("lw", 1.8))
+_DASHED = (("color", "C1"), ("ls", "--"), ("lw", 1.5))
+_SOLID = (("color", "k"), ("ls", "-"), ("lw", 1.5))
+THREE = (Curve(SONINE1_NO_DGAMMA, 1, dgamma=False, style=_DOTTED), Curve(SONINE1, 1, style=_DASHED),
+         Curve(SONINE2, 2, style=_SOLID))
+
+#: figure -> (title, physical parameters, curves)
+FIGURES = {
+    "fig3": ("fig3: $\\phi = 0.1$, $g^* = 0$, $\\alpha = 0.8$", dict(phi=0.1, gstar=0.0, alpha=0.8), THREE),
+    "fig4": ("fig4: $\\phi = 0.5$, $g^* = 0$, $\\alpha = 0.8$", dict(phi=0.5, gstar=0.0, alpha=0.8), THREE),
+    "fig5": ("fig5: $\\phi = 0.2$, $|g^*| \\to \\infty$, $\\alpha = 0.9$",
+             dict(phi=0.2, gstar=-math.inf, alpha=0.9), THREE),
+    "fig6": ("fig6: $\\phi = 0.1$, $g^* = 0$ (second Sonine)", dict(phi=0.1, gstar=0.0, alpha=0.5), (
+        Curve(f"{SONINE2}, alpha = 0.9", 2, alpha=0.9, style=(("color", "C0"), ("ls", "-"), ("lw", 1.5))),
+        Curve(f"{SONINE2}, alpha = 0.5", 2, alpha=0.5, style=_SOLID),
+        Curve(f"{SONINE2}, alpha = 0.5, T0 = T", 2, alpha=0.5, equipartition=True, style=_DASHED),
+    )),
+}
+
+
+def diagrams(name: str, *, grid=GRID, orders=None) -> tuple[dict[str, PhaseDiagram], list[str]]:
+    """{curve name: PhaseDiagram} of figure ``name``, and the curves that are missing.
+
+    orders: the Sonine orders to use (default: those the kernels provide). For ``fig6``
+    without the second Sonine, the first-Sonine analogues are returned under names prefixed
+    "reference: " so the figure is not empty (the missing list still names the second).
+    """
+    _, params, curves = FIGURES[name]
+    avail = set(orders) if orders is not None else {o for o in (1, 2) if has_order(o)}
+    out, missing = {}, []
+    for c in curves:
+        kw = dict(params, alpha=params["alpha"] if c.alpha is None else c.alpha)
+        if c.order in avail:
+            out[c.name] = phase_diagram(3, **kw, **c.kw(), omega_range=OMEGA_RANGE, M_range=M_RANGE,
+                                        grid=grid)
+        else:
+            missing.append(f"{c.name}: " + order_missing(c.order).split(": ", 1)[1])
+            if name == "fig6" and 1 in avail:
+                ref = Curve(c.name, 1, c.dgamma, c.equipartition)
+                out["reference: " + c.name.replace(SONINE2, SONINE1)] = phase_diagram(
+                    3, **kw, **ref.kw(), omega_range=OMEGA_RANGE, M_range=M_RANGE, grid=grid)
+    return out, missing
+
+
+def boundary_spread(dias: dict[str, PhaseDiagram], omegas) -> tuple[float, float]:
+    """max over omegas of (max M - min M)/min M among the curves' lowest boundary; (spread, omega)."""
+    worst, at = 0.0, math.nan
+    for w in omegas:
+        roots = [pd.boundary_at(w) for pd in dias.values()]
+        if any(r.size == 0 for r in roots) or len(roots) < 2:
+            continue
+        lows = np.array([r[0] for r in roots])
+        s = float((lows.max() - lows.min()) / lows.min())
+        if s > worst:
+            worst, at = s, float(w)
+    return worst, at
+
+
+def _style(name: str, curves) -> dict:
+    """The curve's style; a first-Sonine stand-in ("reference: ...") gets it faded and thin."""
+    ref = name.startswith("reference: ")
+    target = name.removeprefix("reference: ").replace(SONINE1, SONINE2) if ref else name
+    for c in curves:
+        if c.name == target:
+            return dict(c.style, alpha=0.55, lw=1.0) if ref else dict(c.style)
+    return dict(color="k", lw=1.5)
+
+
+def plot(ax, dias: dict[str, PhaseDiagram], curves=(), shade: str | None = None) -> None:
+    """Boundaries of every diagram; the regions of ``shade`` (default: the last) shaded and labelled."""
+    from matplotlib.colors import ListedColormap
+
+    if dias:
+        ref = dias[shade] if shade else list(dias.values())[-1]
+        ax.pcolormesh(ref.omega, ref.M, ref.sign.T, cmap=ListedColormap(["#f4d6d6", "#ffffff", "#d6e4f4"]),
+                      vmin=-1.5, vmax=1.5, shading="nearest", rasterized=True, zorder=0)
+        for label, w, m in ref.label_points():
+            ax.text(w, m, label, ha="center", va="center", fontsize=11, color="0.25")
+    for name, pd in dias.items():
+        style = _style(name, curves)
+        for k, b in enumerate(pd.branches):
+            ax.plot(b.omega, b.M, label=name if k == 0 else None, **style)
+        if pd.empty:
+            ax.plot([], [], label=f"{name}: no boundary in window", **style)
+    ax.set_xlim(*OMEGA_RANGE if not dias else (list(dias.values())[0].omega[[0, -1]]))
+    if dias:
+        first = list(dias.values())[0]
+        ax.set_ylim(first.M[0], first.M[-1])
+        if first.log_M:
+            ax.set_yscale("log")
+    ax.set(xlabel=r"$\sigma_0/\sigma$", ylabel=r"$m_0/m$")
+
+
+def phase_rows(dias: dict[str, PhaseDiagram]):
+    for name, pd in dias.items():
+        for k, b in enumerate(pd.branches):
+            for w, m, r in zip(b.omega, b.M, b.refined):
+                yield (name, k, w, m, int(r), b.above)
+
+
+PHASE_COLUMNS = ("series", "branch", "omega", "M", "refined", "above")
+_REFINED_NOTE = "refined: 1 = brentq in M at fixed omega (|dM| <= 1e-9), 2 = in omega at fixed M (turning point), 0 = contour estimate"
+
+
+def _header(name: str, params: dict, dias: dict[str, PhaseDiagram]) -> list[str]:
+    lines = [f"figure {name}: Lambda = 0 boundaries in the (omega = sigma0/sigma, M = m0/m) plane; "
+             f"d=3, alpha0=alpha, " + ", ".join(f"{k}={v:g}" for k, v in params.items()),
+             "columns: series, branch, omega, M, refined, above (region label just above the branch)",
+             _REFINED_NOTE]
+    lines += [f"{n}: {pd.describe()}; region fractions {pd.region_fractions()}" for n, pd in dias.items()]
+    return lines
+
+
+def build(name: str, out: Path, budget: str = "fast", progress=None) -> FigureResult:
+    """Figure fig3, fig4, fig5 or fig6."""
+    title, params, curves = FIGURES[name]
+    res = FigureResult(name)
+    dias, res.missing = diagrams(name)
+    fig, (ax,) = agg_figure(width=5.4, height=4.4)
+    real = [n for n in dias if not n.startswith("reference")]
+    plot(ax, dias, curves, shade=real[-1] if real else None)
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7, loc="upper left", framealpha=0.85)
+    note_missing(fig, res.missing)
+    for n, pd in dias.items():
+        res.numbers[n] = {f"M(omega={w:g})": pd.boundary_at(w).tolist() for w in KEY_OMEGAS}
+        res.numbers[n]["region_fractions"] = pd.region_fractions()
+    if name == "fig5":
+        spread, at = boundary_spread({n: d for n, d in dias.items()}, np.linspace(*OMEGA_RANGE, 46))
+        res.numbers["collapse_spread"] = dict(relative=spread, omega=at)
+        res.key = f"collapse spread {100 * spread:.2f}% (at omega {at:.3g}); "
+    if name == "fig6":
+        res.key += "BNE fraction " + ", ".join(f"{n}: {v['region_fractions']['BNE']:.3f}"
+                                               for n, v in res.numbers.items() if "region_fractions" in v)
+    else:
+        res.key += "; ".join(f"{n}: M(2)={_fmt_roots(v['M(omega=2)'])}, M(3)={_fmt_roots(v['M(omega=3)'])}"
+                             for n, v in res.numbers.items() if "region_fractions" in v)
+    return finish(res, out, fig, [], PHASE_COLUMNS, _header(name, params, dias), rows=phase_rows(dias))
+
+
+def _fmt_roots(r: list) -> str:
+    return "/".join(f"{x:.4g}" for x in r) if r else "none"
+
+
+def build_fig3(out, budget="fast", progress=None):
+    return build("fig3", out, budget, progress)
+
+
+def build_fig4(out, budget="fast", progress=None):
+    return build("fig4", out, budget, progress)
+
+
+def build_fig5(out, budget="fast", progress=None):
+    return build("fig5", out, budget, progress)
+
+
+def build_fig6(out, budget="fast", progress=None):
+    return build("fig6", out, budget, progress)
+
+
+def build_phase(out: Path, *, phi: float, alpha: float, alpha0=None, gstar: float = 0.0,
+                order: int = 1, dgamma: bool = True, equipartition: bool = False,
+                grid=GRID) -> tuple[PhaseDiagram, Path, Path]:
+    """``granseg phase``: one diagram, PNG + CSV named by its parameters."""
+    pd = phase_diagram(3, phi, alpha, alpha0, gstar, order, dgamma=dgamma, equipartition=equipartition,
+                       omega_range=OMEGA_RANGE, M_range=M_RANGE, grid=grid)
+    s = pd.settings
+    g = "-inf" if math.isinf(s["gstar"]) else f"{s['gstar']:g}"
+    stem = (f"phase_phi{s['phi']:g}_alpha{s['alpha']:g}_alpha0{s['alpha0']:g}_g{g}_order{order}"
+            f"{'' if dgamma else '_nodgamma'}{'_equipartition' if equipartition else ''}")
+    label = {1: SONINE1, 2: SONINE2}.get(order, f"Sonine {order}")
+    if not dgamma:
+        label += ", d gamma/d phi = 0"
+    if equipartition:
+        label += ", T0 = T"
+    dias = {label: pd}
+    fig, (ax,) = agg_figure(width=5.4, height=4.4)
+    plot(ax, dias)
+    ax.set_title(fr"$\phi = {s['phi']:g}$, $\alpha = {s['alpha']:g}$, $\alpha_0 = {s['alpha0']:g}$, "
+                 fr"$g^* = {g}$", fontsize=10)
+    ax.legend(fontsize=7, loc="upper left", framealpha=0.85)
+    if pd.empty:
+        note_missing(fig, [pd.describe()])
+    out.mkdir(parents=True, exist_ok=True)
+    png = save_png(fig, out / f"{stem}.png")
+    params = dict(phi=s["phi"], alpha=s["alpha"], alpha0=s["alpha0"], gstar=s["gstar"], order=order)
+    csv = write_csv(out / f"{stem}.csv", PHASE_COLUMNS, phase_rows(dias), _header("phase", params, dias))
+    return pd, png, csv
