@@ -15,6 +15,8 @@ curve, in ``fig5`` below it: the labels are read off the computed sign, never as
 from __future__ import annotations
 
 import math
+import sys
+import types
 from dataclasses import dataclass, field
 
 import contourpy
@@ -143,18 +145,20 @@ class PhaseDiagram:
         roots.extend(Ms[np.flatnonzero(lam == 0.0)])
         return np.array(sorted(roots))
 
-    def label_points(self) -> list[tuple[str, float, float]]:
-        """(label, omega, M) deep inside the largest connected piece of each region, for annotation."""
+    def label_points(self, min_fraction: float = 0.02) -> list[tuple[str, float, float]]:
+        """(label, omega, M) deep inside every connected piece of each region covering at
+        least min_fraction of the window (and the largest piece in any case), for annotation."""
         out = []
         for s, label in LABELS.items():
             comps, n = ndimage.label(self.sign == s)
             if n == 0:
                 continue
             sizes = ndimage.sum_labels(np.ones_like(comps), comps, index=np.arange(1, n + 1))
-            biggest = comps == (1 + int(np.argmax(sizes)))
-            depth = ndimage.distance_transform_edt(np.pad(biggest, 1))[1:-1, 1:-1]
-            i, j = np.unravel_index(int(np.argmax(depth)), depth.shape)
-            out.append((label, float(self.omega[i]), float(self.M[j])))
+            for k in np.flatnonzero((sizes >= min_fraction * comps.size) | (sizes == sizes.max())):
+                piece = np.pad(comps == k + 1, 1)
+                depth = ndimage.distance_transform_edt(piece)[1:-1, 1:-1]
+                i, j = np.unravel_index(int(np.argmax(depth)), depth.shape)
+                out.append((label, float(self.omega[i]), float(self.M[j])))
         return out
 
     # -- internals ---------------------------------------------------------------
@@ -280,3 +284,14 @@ def _branches(omega, u, lam, point: _PointLambda, log_M: bool, refine: bool):
         up = point(wm, mm * (1 + 1e-6) + 1e-12)
         above = LABELS.get(int(np.sign(up)), "undetermined") if np.isfinite(up) else "undetermined"
         yield Boundary(w_pts, M_pts, code, closed, above)
+
+
+class _CallableModule(types.ModuleType):
+    """``granseg.phase_diagram`` is both this module and (re-exported) the function: whichever
+    the attribute holds after the import order, ``granseg.phase_diagram(...)`` must work."""
+
+    def __call__(self, *args, **kwargs) -> PhaseDiagram:
+        return phase_diagram(*args, **kwargs)
+
+
+sys.modules[__name__].__class__ = _CallableModule

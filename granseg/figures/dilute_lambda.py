@@ -34,10 +34,14 @@ def build_fig2(out: Path, budget: str = "fast", progress=None) -> FigureResult:
         for (a, a0), (w, lam) in lambda_curves(2).items():
             series.append(Series(f"{SONINE2}, alpha = {a:g}, alpha0 = {a0:g}", w, lam,
                                  style=dict(color="k", ls=styles[(a, a0)])))
-            i = int(np.argmax(np.abs(lam)))
-            res.numbers[f"alpha={a:g},alpha0={a0:g}"] = dict(omega_extremum=float(w[i]),
-                                                             Lambda_extremum=float(lam[i]))
-        res.key = "; ".join(f"{k}: Lambda {v['Lambda_extremum']:+.4f} at omega {v['omega_extremum']:.3g}"
+            i = int(np.argmax(lam))
+            s = np.sign(lam)
+            zeros = [float(w[j] - lam[j] * (w[j + 1] - w[j]) / (lam[j + 1] - lam[j]))
+                     for j in np.flatnonzero(s[:-1] * s[1:] < 0)]
+            res.numbers[f"alpha={a:g},alpha0={a0:g}"] = dict(omega_peak=float(w[i]), Lambda_peak=float(lam[i]),
+                                                             zeros=zeros)
+        res.key = "; ".join(f"{k}: peak Lambda {v['Lambda_peak']:+.4f} at omega {v['omega_peak']:.3g}, "
+                            f"zeros at omega {', '.join(f'{z:.3f}' for z in v['zeros'])}"
                             for k, v in res.numbers.items())
     else:
         res.missing.append(order_missing(2))

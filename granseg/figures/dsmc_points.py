@@ -14,10 +14,9 @@ from importlib import resources
 
 #: Budget overrides (scene keys) per --budget choice; "fast" keeps each point to seconds.
 BUDGETS = {
-    "fast": {"budget.particles": 4000, "budget.intruders": 4000, "budget.dt": 2.5e-3,
-             "budget.equilibration": 3.0, "budget.duration": 12.0, "budget.batches": 4,
-             "observables.subensembles": 4, "observables.msd_segment": 3.0,
-             "observables.msd_fit_from": 1.0},
+    "fast": {"budget.particles": 8000, "budget.intruders": 8000, "budget.dt": 2.5e-3,
+             "budget.equilibration": 4.0, "budget.duration": 24.0, "budget.batches": 6,
+             "observables.subensembles": 6},
     "paper": {"budget.particles": 2_000_000, "budget.intruders": 2_000_000, "budget.dt": 2.5e-4},
 }
 

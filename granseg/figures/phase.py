@@ -157,11 +157,11 @@ def build(name: str, out: Path, budget: str = "fast", progress=None) -> FigureRe
     title, params, curves = FIGURES[name]
     res = FigureResult(name)
     dias, res.missing = diagrams(name)
-    fig, (ax,) = agg_figure(width=5.4, height=4.4)
+    fig, (ax,) = agg_figure(width=5.4, height=4.9)
     real = [n for n in dias if not n.startswith("reference")]
     plot(ax, dias, curves, shade=real[-1] if real else None)
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7, loc="upper left", framealpha=0.85)
+    fig.legend(fontsize=7, loc="outside lower center", ncols=2, frameon=False)
     note_missing(fig, res.missing)
     for n, pd in dias.items():
         res.numbers[n] = {f"M(omega={w:g})": pd.boundary_at(w).tolist() for w in KEY_OMEGAS}
@@ -215,11 +215,11 @@ def build_phase(out: Path, *, phi: float, alpha: float, alpha0=None, gstar: floa
     if equipartition:
         label += ", T0 = T"
     dias = {label: pd}
-    fig, (ax,) = agg_figure(width=5.4, height=4.4)
+    fig, (ax,) = agg_figure(width=5.4, height=4.9)
     plot(ax, dias)
     ax.set_title(fr"$\phi = {s['phi']:g}$, $\alpha = {s['alpha']:g}$, $\alpha_0 = {s['alpha0']:g}$, "
                  fr"$g^* = {g}$", fontsize=10)
-    ax.legend(fontsize=7, loc="upper left", framealpha=0.85)
+    fig.legend(fontsize=7, loc="outside lower center", ncols=2, frameon=False)
     if pd.empty:
         note_missing(fig, [pd.describe()])
     out.mkdir(parents=True, exist_ok=True)
