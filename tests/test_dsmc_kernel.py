@@ -22,7 +22,7 @@ def scene(**kw):
 def test_scene_without_an_effect_runs_a_kernel_without_it():
     full = spec_for(scene(observables={"D0": True, "msd_segment": 1.0, "msd_fit_from": 0.5}))
     assert {"thermostat_kicks", "intruder_streaming", "enskog_chi"} <= set(full.operators)
-    assert "_normal(rng)" in render(full) and "r0[i, 0] +=" in render(full)
+    assert "_normal_slow(" in render(full) and "r0[i, 0] +=" in render(full)
 
     free = spec_for(scene(effects={"thermostat": False}))
     assert "thermostat_kicks" not in free.operators
@@ -49,8 +49,8 @@ def _run_kernel(sc, n_steps):
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
     k = load(spec)
-    k.advance(n_steps, 0, st["v"], st["tg"], st["v0"], st["t0"], st["r0"], st["rng"],
-              st["carry"], st["counts"], su.params)
+    k.advance(n_steps, 0, st["v"], st["tg"], st["v0"], st["t0"], st["r0"], st["rb"],
+              st["rng"], st["carry"], st["counts"], su.params)
     return st
 
 
@@ -105,18 +105,8 @@ def test_collision_frequencies_match_the_exact_enskog_values(d, phi):
 
 
 def test_ziggurat_normals_are_standard_normal():
-    from numba import njit
     k = load(spec_for(scene()))
-    nrm = k._normal
-
-    @njit
-    def draw(s, n):
-        out = np.empty(n)
-        for i in range(n):
-            out[i] = nrm(s)
-        return out
-
-    z = draw(np.array([1, 2, 3, 4], dtype=np.uint64), 1_000_000)
+    z = k.draw_normals(np.array([1, 2, 3, 4], dtype=np.uint64), 1_000_000)
     n = z.size
     assert abs(z.mean()) < 5 / math.sqrt(n)
     assert abs(z.var() - 1) < 5 * math.sqrt(2 / n)

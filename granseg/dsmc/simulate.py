@@ -44,6 +44,7 @@ class Result:
     seed: int
     operators: list[str]
     complete: bool
+    kernel: str = ""  # granseg_dsmc_kernel_<hash of the rendered source>
     T: float = math.nan
     T_err: float = math.nan
     gamma: float = math.nan
@@ -156,6 +157,7 @@ def initial_state(scene: Scene, su: Setup) -> dict[str, np.ndarray]:
         "v": v, "tg": np.zeros(N if spec.thermostat else 0, np.int64),
         "v0": v0, "t0": np.zeros(n0 if (spec.thermostat or spec.positions) else 0, np.int64),
         "r0": np.zeros((n0 if spec.positions else 0, d)),
+        "rb": np.zeros(n0 if spec.positions else 0),
         "rng": rng_state(b["seed"]),
         "carry": np.array([0.0, 0.0, GMAX_SIGMAS * s_g, GMAX_SIGMAS * s_0, 0.0]),
         "counts": np.zeros(6, np.int64),
@@ -220,9 +222,10 @@ def simulate(scene: "str | Path | Mapping[str, Any] | Scene", *,
             if spec.positions and prod >= 0 and prod % su.blocks_per_segment == 0:
                 st["r0"][:] = 0.0  # new MSD time origin
             step = kern.advance(su.steps_per_block, int(st["step"]), st["v"], st["tg"],
-                                st["v0"], st["t0"], st["r0"], st["rng"], st["carry"],
+                                st["v0"], st["t0"], st["r0"], st["rb"], st["rng"], st["carry"],
                                 st["counts"], p)
-            kern.sync_all(step, st["v"], st["tg"], st["v0"], st["t0"], st["r0"], st["rng"], p)
+            kern.sync_all(step, st["v"], st["tg"], st["v0"], st["t0"], st["r0"], st["rb"],
+                          st["rng"], p)
             st["step"] = np.int64(step)
             _remove_drift(st["v"], st["v0"])
             _record(ts, st, su, spec, step * p[0], groups, counts_g, K)
@@ -244,6 +247,7 @@ def simulate(scene: "str | Path | Mapping[str, Any] | Scene", *,
     if paths:
         _write_progress(paths, st, ts, scene_dict, su)
     res = _statistics(sc, su, spec, st, ts, complete)
+    res.kernel = kern.__name__
     res.wall_time = time.perf_counter() - wall0
     if paths and complete:
         tmp = paths["json"].with_suffix(".json.tmp")

@@ -1,0 +1,118 @@
+"""Benchmark: collisions per second per core, specialized numba kernel vs NumPy baseline.
+
+    python tools/bench_dsmc.py [--particles N] [--seconds S]
+
+For each scene (the paper's heated dense point with D0 observed, and an elastic free gas
+without thermostat) both implementations run the same scene in this process, one core,
+and the ratio is printed. Also the JIT compile time of the kernel, cold (empty
+GRANSEG_CACHE) and cached (second process on the same cache), in fresh subprocesses.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tools"))
+
+import dsmc_baseline_numpy  # noqa: E402
+
+from granseg.dsmc.kernels import load, spec_for  # noqa: E402
+from granseg.dsmc.scene import load_scene  # noqa: E402
+from granseg.dsmc.simulate import initial_state, setup  # noqa: E402
+
+
+def scenes(n: int) -> dict[str, dict]:
+    budget = {"particles": n, "intruders": n}
+    return {
+        "heated dense, D0 (M=2, alpha=0.8, phi=0.2, omega=2)": {
+            "system": {"d": 3, "M": 2.0, "omega": 2.0, "phi": 0.2, "alpha": 0.8},
+            "observables": {"D0": True}, "budget": budget},
+        "heated dense, gamma only (M=1/8, alpha=0.8)": {
+            "system": {"d": 3, "M": 0.125, "omega": 2.0, "phi": 0.2, "alpha": 0.8},
+            "budget": budget},
+        "free elastic gas + intruders, no thermostat": {
+            "system": {"d": 3, "M": 2.0, "omega": 2.0, "phi": 0.2, "alpha": 1.0},
+            "effects": {"thermostat": False}, "observables": {"cooling_rate": False},
+            "budget": budget},
+    }
+
+
+def kernel_rate(scene: dict, seconds: float) -> float:
+    sc = load_scene(scene)
+    su, spec = setup(sc), spec_for(sc)
+    st = initial_state(sc, su)
+    k = load(spec)
+    args = lambda: (st["v"], st["tg"], st["v0"], st["t0"], st["r0"], st["rb"], st["rng"],  # noqa: E731
+                    st["carry"], st["counts"], su.params)
+    step = k.advance(400, 0, *args())  # compile/warm up, reach the majorants
+    c0 = int(st["counts"][1] + st["counts"][3])
+    n, t0 = 2000, time.perf_counter()
+    while time.perf_counter() - t0 < seconds:
+        step = k.advance(n, step, *args())
+    el = time.perf_counter() - t0
+    return (int(st["counts"][1] + st["counts"][3]) - c0) / el
+
+
+def baseline_rate(scene: dict, seconds: float) -> float:
+    dsmc_baseline_numpy.run(scene, 20)
+    steps, coll, el = 50, 0, 0.0
+    while el < seconds:
+        c, s = dsmc_baseline_numpy.run(scene, steps)
+        coll, el = coll + c, el + s
+        steps *= 2
+    return coll / el
+
+
+COMPILE = r"""
+import time, sys
+t = time.perf_counter()
+from granseg.dsmc import simulate
+r = simulate({"system": {"d": 3, "M": 2.0, "omega": 2.0, "phi": 0.2, "alpha": 0.8},
+              "observables": {"D0": True, "msd_segment": 0.5, "msd_fit_from": 0.25},
+              "budget": {"particles": 200, "intruders": 200, "duration": 0.5,
+                         "equilibration": 0.0}}, progress=False)
+print(time.perf_counter() - t)
+"""
+
+
+def compile_times() -> tuple[float, float]:
+    with tempfile.TemporaryDirectory() as tmp:
+        env = {**os.environ, "GRANSEG_CACHE": tmp}
+        run = lambda: float(subprocess.run([sys.executable, "-c", COMPILE], env=env,  # noqa: E731
+                                           capture_output=True, text=True, check=True,
+                                           cwd=ROOT).stdout.split()[-1])
+        return run(), run()
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--particles", type=int, default=20000, help="per species")
+    ap.add_argument("--seconds", type=float, default=3.0, help="timing per measurement")
+    ap.add_argument("--no-compile", action="store_true")
+    args = ap.parse_args(argv)
+    try:
+        load_avg = os.getloadavg()[0]
+    except OSError:
+        load_avg = float("nan")
+    print(f"# DSMC throughput, one core, {args.particles} particles per species, "
+          f"dt = 2.5e-4/nu; load average at start {load_avg:.2f} on {os.cpu_count()} cores")
+    print(f"{'scene':55s} {'kernel coll/s':>14s} {'numpy coll/s':>13s} {'ratio':>7s}")
+    for name, sc in scenes(args.particles).items():
+        k = kernel_rate(sc, args.seconds)
+        b = baseline_rate(sc, args.seconds)
+        print(f"{name:55s} {k:14.3g} {b:13.3g} {k / b:7.0f}", flush=True)
+    if not args.no_compile:
+        cold, cached = compile_times()
+        print(f"JIT: import + compile + tiny run, cold cache {cold:.1f} s, cached {cached:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
