@@ -59,6 +59,10 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
             norm_notes.append(f"DSMC M = {M:g} divided by {how}")
             mine.append(Series("DSMC", a, d0 / ref, yerr=err / ref, panel=panel,
                                style=dict(marker="o", color="C0", mfc="none")))
+            for order, label in ((1, SONINE1), (2, SONINE2)):
+                if has_order(order):
+                    dev = np.max(np.abs(d0 / ref / d0_ratio(M, a, order) - 1))
+                    res.numbers[f"M={M:g} DSMC max dev vs {label}"] = float(dev)
         for s in mine:
             draw(ax, s)
         ax.set(xlabel=r"$\alpha = \alpha_0$", ylabel=r"$D_0(\alpha)/D_0(1)$",
@@ -68,6 +72,8 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
         for s in mine:
             if s.yerr is None:
                 res.numbers[f"M={M:g} {s.name} at alpha={lo:g}"] = float(s.y[0])
+            else:
+                res.numbers[f"M={M:g} DSMC at alpha={s.x[0]:g}"] = float(s.y[0])
     note_missing(fig, res.missing)
     res.key = "; ".join(f"{k}: {v:.4f}" for k, v in res.numbers.items())
     header = [f"figure {name}: D0(alpha)/D0(1) vs alpha = alpha0; d=3, omega=2, phi=0.2, "

@@ -14,8 +14,10 @@ from importlib import resources
 
 #: Budget overrides (scene keys) per --budget choice; "fast" keeps each point to seconds.
 BUDGETS = {
-    "fast": {"budget.particles": 8000, "budget.intruders": 8000, "budget.dt": 2.5e-3,
-             "budget.equilibration": 4.0, "budget.duration": 24.0, "budget.batches": 6,
+    # dt stays the paper's: at dt = 2.5e-3 D0 of M = 2 came out 2-3 % high (the NTC
+    # collision-sampling error grows like nu_D* dt), so "fast" trims particles and time only.
+    "fast": {"budget.particles": 10000, "budget.intruders": 10000, "budget.dt": 2.5e-4,
+             "budget.equilibration": 5.0, "budget.duration": 30.0, "budget.batches": 6,
              "observables.subensembles": 6},
     "paper": {"budget.particles": 2_000_000, "budget.intruders": 2_000_000, "budget.dt": 2.5e-4},
 }
