@@ -113,6 +113,8 @@ def main(argv=None) -> int:
     ap.add_argument("--data", default=str(ROOT / "granseg" / "data"))
     ap.add_argument("--resume", action="store_true")
     ap.add_argument("--extra", action="store_true", help="also M = 1/5 and 1/2 (fig mu15)")
+    ap.add_argument("--collect", action="store_true",
+                    help="only rebuild the data files from the finished points under --runs")
     args = ap.parse_args(argv)
     masses = MAIN_M + (EXTRA_M if args.extra else ())
     rows, scenes = [], {}
@@ -122,7 +124,13 @@ def main(argv=None) -> int:
             seed += 1
             sc = scene_for(M, alpha, seed)
             t0 = time.time()
-            r = simulate(sc, out=args.runs, resume=args.resume, progress=True)
+            if args.collect:
+                done = Path(args.runs) / sc["name"] / "result.json"
+                if not done.exists():
+                    continue
+                r = argparse.Namespace(**json.loads(done.read_text()))
+            else:
+                r = simulate(sc, out=args.runs, resume=args.resume, progress=True)
             row = {"M": M, "alpha": alpha, "alpha0": alpha, "gamma": r.gamma,
                    "gamma_err": r.gamma_err, "D0_star": r.D0_star, "D0_star_err": r.D0_star_err,
                    "T": r.T, "a2": r.a2, "a2_intruder": r.a2_intruder,

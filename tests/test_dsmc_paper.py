@@ -1,0 +1,62 @@
+"""The paper's DSMC points: the shipped data (fast) and a full-statistics rerun (slow)."""
+import csv
+import json
+from importlib import resources
+
+import pytest
+
+from granseg.dsmc import simulate
+
+
+def shipped_rows():
+    path = resources.files("granseg") / "data" / "dsmc_paper_points.csv"
+    if not path.is_file():
+        pytest.skip("granseg/data/dsmc_paper_points.csv not generated yet")
+    with path.open() as fh:
+        return [{k: (float(v) if v not in ("",) else None) for k, v in r.items()}
+                for r in csv.DictReader(fh)]
+
+
+def test_shipped_points_meet_the_error_budget_and_theory():
+    """Error bars <= 1.5 % (the issue's budget); gamma within 3 sigma + 1.5 % of (n4.1)
+    (allowance justified in test_dsmc_physics); D0* at least the first Sonine value minus
+    3 sigma for light intruders (the Sonine series converges from below)."""
+    rows = shipped_rows()
+    assert rows
+    for r in rows:
+        assert r["gamma_err"] <= 0.015 * r["gamma"]
+        assert r["D0_star_err"] <= 0.015 * r["D0_star"]
+        if r["D0_ratio_err"] is not None:
+            assert r["D0_ratio_err"] <= 0.015 * r["D0_ratio"]
+        assert abs(r["gamma"] - r["gamma_theory"]) < 3 * r["gamma_err"] + 0.015 * r["gamma_theory"]
+        if r["M"] < 1:
+            assert r["D0_star"] > r["D0_star_sonine1"] - 3 * r["D0_star_err"]
+    meta = json.loads((resources.files("granseg") / "data" / "dsmc_paper_points.json").read_text())
+    assert len(meta["scenes"]) == len(rows)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("M", [0.125, 2.0])
+def test_full_statistics_D0_ratio_agrees_with_second_sonine(M):
+    """THEORY.md §3 check 5: D0(0.5)/D0(1) from DSMC agrees with the second Sonine within a
+    few per cent (here 3 %, plus 3 sigma)."""
+    granseg = pytest.importorskip("granseg")
+    try:
+        s2 = [granseg.coefficients(d=3, M=M, omega=2.0, phi=0.2, alpha=a, order=2).D0_star
+              for a in (0.5, 1.0)]
+    except ValueError:
+        pytest.skip("second Sonine not available")
+    heavy = M >= 1
+    res = []
+    for a in (0.5, 1.0):
+        res.append(simulate({
+            "system": {"d": 3, "M": M, "omega": 2.0, "phi": 0.2, "alpha": a},
+            "observables": {"D0": True, "msd_segment": 4.0 if heavy else 1.5,
+                            "msd_fit_from": 1.5 if heavy else 0.5},
+            "budget": {"particles": 50000, "intruders": 50000, "duration": 60.0 if heavy else 30.0,
+                       "equilibration": 5.0, "seed": 21}}, progress=False))
+    q = res[0].D0_star / res[1].D0_star
+    dq = q * ((res[0].D0_star_err / res[0].D0_star) ** 2
+              + (res[1].D0_star_err / res[1].D0_star) ** 2) ** 0.5
+    q2 = s2[0] / s2[1]
+    assert abs(q - q2) < 3 * dq + 0.03 * q2, (q, dq, q2)
