@@ -75,12 +75,23 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
             else:
                 res.numbers[f"M={M:g} DSMC at alpha={s.x[0]:g}"] = float(s.y[0])
     note_missing(fig, res.missing)
-    res.key = "; ".join(f"{k}: {v:.4f}" for k, v in res.numbers.items())
+    res.key = "; ".join(_key(M, lo, res.numbers) for M in PANELS[name])
     header = [f"figure {name}: D0(alpha)/D0(1) vs alpha = alpha0; d=3, omega=2, phi=0.2, "
               f"M in {PANELS[name]} (panels 0, 1)", f"DSMC budget: {budget}", *norm_notes,
               "columns: panel (M), series, x = alpha, y = D0(alpha)/D0(1), yerr (DSMC)"]
     return finish(res, out, fig, series, ("M", "series", "alpha", "D0_ratio", "D0_ratio_err"),
                   header, rows=_rows(series, PANELS[name]))
+
+
+def _key(M: float, lo: float, n: dict) -> str:
+    """'M=..: D0 ratio at alpha_min S1/S2/DSMC, DSMC max dev vs S2' from the numbers dict."""
+    parts = [f"{lab} {n[k]:.4f}" for lab, k in (("S1", f"M={M:g} {SONINE1} at alpha={lo:g}"),
+                                                ("S2", f"M={M:g} {SONINE2} at alpha={lo:g}"),
+                                                ("DSMC", f"M={M:g} DSMC at alpha={lo:g}")) if k in n]
+    dev = n.get(f"M={M:g} DSMC max dev vs {SONINE2}", n.get(f"M={M:g} DSMC max dev vs {SONINE1}"))
+    vs = "S2" if f"M={M:g} DSMC max dev vs {SONINE2}" in n else "S1"
+    tail = f" (DSMC max dev vs {vs} {100 * dev:.1f}%)" if dev is not None else ""
+    return f"M={M:g} ratio at alpha={lo:g}: " + " ".join(parts) + tail
 
 
 def _rows(series, Ms):
