@@ -29,6 +29,7 @@ def d0_ratio(M: float, alpha: np.ndarray, order: int) -> np.ndarray:
 
 def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
     res = FigureResult(name)
+    norm_notes: list[str] = []
     rows, why = dsmc_points.points(name, budget, progress)
     if why:
         res.missing.append(why)
@@ -37,9 +38,11 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
     lo = min([ALPHA[0]] + [r["alpha"] for r in rows])
     alpha = np.linspace(lo, 1.0, 101)
     best = 2 if has_order(2) else 1
+    stored, source = dsmc_points.stored_points(OMEGA, PHI)
+    if stored:
+        norm_notes.append(f"'DSMC, stored long run' from {source} (each M divided by its alpha = 1 point)")
     fig, axes = agg_figure(2, width=4.6)
     series: list[Series] = []
-    norm_notes = []
     for panel, (M, ax) in enumerate(zip(PANELS[name], axes)):
         mine = []
         for order, label, ls in ((2, SONINE2, "-"), (1, SONINE1, "--")):
@@ -63,6 +66,16 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
                 if has_order(order):
                     dev = np.max(np.abs(d0 / ref / d0_ratio(M, a, order) - 1))
                     res.numbers[f"M={M:g} DSMC max dev vs {label}"] = float(dev)
+        kept = sorted((r for r in stored if np.isclose(r["M"], M)), key=lambda r: r["alpha"])
+        if kept:
+            mine.append(Series("DSMC, stored long run", np.array([r["alpha"] for r in kept]),
+                               np.array([r["D0_ratio"] for r in kept]),
+                               yerr=np.array([r["D0_ratio_err"] for r in kept]), panel=panel,
+                               style=dict(marker="s", color="C3", ms=4)))
+            for order, label in ((1, SONINE1), (2, SONINE2)):
+                if has_order(order):
+                    dev = np.max(np.abs(mine[-1].y / d0_ratio(M, mine[-1].x, order) - 1))
+                    res.numbers[f"M={M:g} stored DSMC max dev vs {label}"] = float(dev)
         for s in mine:
             draw(ax, s)
         ax.set(xlabel=r"$\alpha = \alpha_0$", ylabel=r"$D_0(\alpha)/D_0(1)$",
@@ -73,7 +86,7 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
             if s.yerr is None:
                 res.numbers[f"M={M:g} {s.name} at alpha={lo:g}"] = float(s.y[0])
             else:
-                res.numbers[f"M={M:g} DSMC at alpha={s.x[0]:g}"] = float(s.y[0])
+                res.numbers[f"M={M:g} {s.name} at alpha={s.x[0]:g}"] = float(s.y[0])
     note_missing(fig, res.missing)
     res.key = "; ".join(_key(M, lo, res.numbers) for M in PANELS[name])
     header = [f"figure {name}: D0(alpha)/D0(1) vs alpha = alpha0; d=3, omega=2, phi=0.2, "
@@ -87,7 +100,9 @@ def _key(M: float, lo: float, n: dict) -> str:
     """'M=..: D0 ratio at alpha_min S1/S2/DSMC, DSMC max dev vs S2' from the numbers dict."""
     parts = [f"{lab} {n[k]:.4f}" for lab, k in (("S1", f"M={M:g} {SONINE1} at alpha={lo:g}"),
                                                 ("S2", f"M={M:g} {SONINE2} at alpha={lo:g}"),
-                                                ("DSMC", f"M={M:g} DSMC at alpha={lo:g}")) if k in n]
+                                                ("DSMC", f"M={M:g} DSMC at alpha={lo:g}"),
+                                                ("DSMC stored", f"M={M:g} DSMC, stored long run at alpha={lo:g}"))
+             if k in n]
     dev = n.get(f"M={M:g} DSMC max dev vs {SONINE2}", n.get(f"M={M:g} DSMC max dev vs {SONINE1}"))
     vs = "S2" if f"M={M:g} DSMC max dev vs {SONINE2}" in n else "S1"
     tail = f" (DSMC max dev vs {vs} {100 * dev:.1f}%)" if dev is not None else ""

@@ -7,9 +7,10 @@ minutes) or "paper" (the paper's dt = 2.5e-4/nu and 2e6 particles per species).
 """
 from __future__ import annotations
 
-import csv
 import importlib
+import json
 import math
+import re
 from importlib import resources
 
 #: Budget overrides (scene keys) per --budget choice; "fast" keeps each point to seconds.
@@ -72,19 +73,31 @@ def points(scene: str, budget: str = "fast", progress=None) -> tuple[list[dict],
     return rows, None
 
 
-def stored_points(scene: str) -> list[dict]:
-    """Rows of granseg/data/dsmc_paper_points.csv for ``scene`` (empty if there is none)."""
-    path = resources.files("granseg") / "data" / "dsmc_paper_points.csv"
+def stored_points(omega: float = 2.0, phi: float = 0.2) -> tuple[list[dict], str]:
+    """The stored long DSMC run granseg/data/dsmc_paper_points.json at (omega, phi), if any.
+
+    Returns (rows, source); rows have FIELDS plus D0_ratio, D0_ratio_err (each at its own
+    M's alpha = 1 point). Empty when the file is absent or is for another (omega, phi).
+    """
+    path = resources.files("granseg") / "data" / "dsmc_paper_points.json"
     if not path.is_file():
-        return []
+        return [], ""
+    try:
+        data = json.loads(path.read_text())
+    except ValueError:
+        return [], ""
+    desc = str(data.get("description", ""))
+    m = re.search(r"omega\s*=\s*([0-9.]+),\s*phi\s*=\s*([0-9.]+)", desc)
     rows = []
-    with path.open() as fh:
-        reader = csv.DictReader(line for line in fh if not line.startswith("#"))
-        for r in reader:
-            if r.get("scene", r.get("figure")) != scene:
-                continue
-            rows.append({k: _num(r.get(k)) for k in FIELDS})
-    return rows
+    for pt in data.get("points", []):
+        w = _num(pt.get("omega", m.group(1) if m else None))
+        ph = _num(pt.get("phi", m.group(2) if m else None))
+        if not (math.isclose(w, omega) and math.isclose(ph, phi)):
+            continue
+        row = {k: _num(pt.get(k)) for k in FIELDS + ("D0_ratio", "D0_ratio_err")}
+        row.update(omega=w, phi=ph)
+        rows.append(row)
+    return rows, "granseg/data/dsmc_paper_points.json"
 
 
 def _num(v) -> float:

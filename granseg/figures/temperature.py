@@ -82,6 +82,11 @@ def build_fign2(out: Path, budget: str = "fast", progress=None) -> FigureResult:
     sym = {2.0: dict(marker="o", color="C0", mfc="none"), 0.125: dict(marker="s", color="C3", mfc="none")}
     series = [Series(f"theory (n4.1), M = {M:g}", a, g, style=line[M]) for M, (a, g) in curves.items()]
     series += _dsmc_series(rows, "gamma", FIGN2["Ms"], sym)
+    stored, source = dsmc_points.stored_points(FIGN2["omega"], FIGN2["phi"])
+    for s in _dsmc_series(stored, "gamma", FIGN2["Ms"], {M: dict(st, mfc=st["color"], ms=4)
+                                                         for M, st in sym.items()}):
+        s.name = s.name.replace("DSMC", "DSMC, stored long run")
+        series.append(s)
     fig, (ax,) = agg_figure()
     for s in series:
         draw(ax, s)
@@ -100,6 +105,6 @@ def build_fign2(out: Path, budget: str = "fast", progress=None) -> FigureResult:
         res.numbers["dsmc_max_rel_dev"] = float(np.nanmax(dev))
         res.key += f"; DSMC max |dev| {100 * np.nanmax(dev):.2f}%"
     header = ["figure fign2: gamma = T0/T vs alpha = alpha0; d=3, omega=2, phi=0.2, M in {2, 1/8}",
-              f"DSMC budget: {budget}",
+              f"DSMC budget: {budget}" + (f"; 'stored long run' series from {source}" if stored else ""),
               "columns: panel, series, x = alpha, y = gamma, yerr (DSMC standard error)"]
     return finish(res, out, fig, series, ("panel", "series", "alpha", "gamma", "gamma_err"), header)
