@@ -53,10 +53,10 @@ def kernel_rate(scene: dict, seconds: float) -> float:
                     st["carry"], st["counts"], su.params)
     step = k.advance(400, 0, *args())  # compile/warm up, reach the majorants
     c0 = int(st["counts"][1] + st["counts"][3])
-    n, t0 = 2000, time.perf_counter()
-    while time.perf_counter() - t0 < seconds:
+    n, t0 = 2000, time.process_time()
+    while time.process_time() - t0 < seconds:
         step = k.advance(n, step, *args())
-    el = time.perf_counter() - t0
+    el = time.process_time() - t0
     return (int(st["counts"][1] + st["counts"][3]) - c0) / el
 
 
@@ -78,16 +78,19 @@ r = simulate({"system": {"d": 3, "M": 2.0, "omega": 2.0, "phi": 0.2, "alpha": 0.
               "observables": {"D0": True, "msd_segment": 0.5, "msd_fit_from": 0.25},
               "budget": {"particles": 200, "intruders": 200, "duration": 0.5,
                          "equilibration": 0.0}}, progress=False)
-print(time.perf_counter() - t)
+print(time.perf_counter() - t, time.process_time())
 """
 
 
-def compile_times() -> tuple[float, float]:
+def compile_times() -> tuple[tuple[float, float], tuple[float, float]]:
+    """(wall, cpu) seconds of import + render + compile/load + a tiny run, cold then cached."""
     with tempfile.TemporaryDirectory() as tmp:
         env = {**os.environ, "GRANSEG_CACHE": tmp}
-        run = lambda: float(subprocess.run([sys.executable, "-c", COMPILE], env=env,  # noqa: E731
-                                           capture_output=True, text=True, check=True,
-                                           cwd=ROOT).stdout.split()[-1])
+
+        def run():
+            out = subprocess.run([sys.executable, "-c", COMPILE], env=env, capture_output=True,
+                                 text=True, check=True, cwd=ROOT).stdout.split()
+            return float(out[-2]), float(out[-1])
         return run(), run()
 
 
@@ -103,14 +106,16 @@ def main(argv=None) -> int:
         load_avg = float("nan")
     print(f"# DSMC throughput, one core, {args.particles} particles per species, "
           f"dt = 2.5e-4/nu; load average at start {load_avg:.2f} on {os.cpu_count()} cores")
+    print("# rates are collisions per CPU-second of this process (robust to other load)")
     print(f"{'scene':55s} {'kernel coll/s':>14s} {'numpy coll/s':>13s} {'ratio':>7s}")
     for name, sc in scenes(args.particles).items():
         k = kernel_rate(sc, args.seconds)
         b = baseline_rate(sc, args.seconds)
         print(f"{name:55s} {k:14.3g} {b:13.3g} {k / b:7.0f}", flush=True)
     if not args.no_compile:
-        cold, cached = compile_times()
-        print(f"JIT: import + compile + tiny run, cold cache {cold:.1f} s, cached {cached:.1f} s")
+        (cw, cc), (hw, hc) = compile_times()
+        print(f"JIT (import + render + compile + tiny run): cold cache {cw:.1f} s wall / "
+              f"{cc:.1f} s CPU; cached {hw:.1f} s wall / {hc:.1f} s CPU")
     return 0
 
 

@@ -37,7 +37,7 @@ def _directions(rng: np.random.Generator, gvec: np.ndarray, gn: np.ndarray) -> n
 
 
 def run(scene, n_steps: int, seed: int = 0) -> tuple[int, float]:
-    """Advance the scene n_steps; returns (collisions, wall seconds)."""
+    """Advance the scene n_steps; returns (collisions, CPU seconds)."""
     sc = load_scene(scene)
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
@@ -51,7 +51,7 @@ def run(scene, n_steps: int, seed: int = 0) -> tuple[int, float]:
     rng = np.random.default_rng(seed)
     N, N0 = v.shape[0], v0.shape[0]
     coll = 0
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for _ in range(n_steps):
         if spec.thermostat:
             v += sd * rng.standard_normal(v.shape)
@@ -89,7 +89,7 @@ def run(scene, n_steps: int, seed: int = 0) -> tuple[int, float]:
                 if acc.any():
                     np.add.at(v0, i[acc], -mu * (1 + alpha0) * _directions(rng, g[acc], gn[acc]))
                     coll += int(acc.sum())
-    return coll, time.perf_counter() - t0
+    return coll, time.process_time() - t0
 
 
 if __name__ == "__main__":

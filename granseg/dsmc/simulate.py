@@ -230,8 +230,10 @@ def simulate(scene: "str | Path | Mapping[str, Any] | Scene", *,
             _remove_drift(st["v"], st["v0"])
             _record(ts, st, su, spec, step * p[0], groups, counts_g, K)
             if not spec.thermostat:  # free cooling: let the majorants follow the cooling
-                T = ts["T"][-1]
+                T, T0 = ts["T"][-1], ts["T0"][-1]
                 st["carry"][2] = min(st["carry"][2], GMAX_SIGMAS * math.sqrt(2 * T))
+                if spec.intruders:
+                    st["carry"][3] = min(st["carry"][3], GMAX_SIGMAS * math.sqrt(T + T0 / su.M))
             st["block"] = np.int64(blk + 1)
             ran += 1
             if bar is not None:
