@@ -72,18 +72,24 @@ def test_cooling_rate_matches_n5_with_the_a2_correction(d):
     assert abs(res.T / 0.5 - 1) < 0.02
 
 
-def test_elastic_D0_is_a_few_percent_above_first_sonine():
-    """alpha = 1, M = omega = 1 (self-diffusion in a dense hard-sphere gas, phi = 0.2).
-    The Sonine series for self-diffusion converges from below: the second Chapman-Cowling
-    approximation is 59/58 = 1.017 times the first, the converged value ~1.02. Accept
-    D0*/D0*[1] in [1 - 3 s, 1.04 + 3 s] with s the relative standard error."""
-    res = simulate({"system": {"d": 3, "M": 1.0, "omega": 1.0, "phi": PHI, "alpha": 1.0},
+@pytest.mark.parametrize("d, phi", [(3, PHI), (2, 0.3)])
+def test_elastic_D0_is_a_few_percent_above_first_sonine(d, phi):
+    """alpha = 1, M = omega = 1: self-diffusion in a dense hard-sphere (disk) gas. The Sonine
+    series for self-diffusion converges from below: for spheres the second Chapman-Cowling
+    approximation is 59/58 = 1.017 times the first and the converged value ~1.02 (disks:
+    similar, ~1.02-1.03). Accept D0*/D0*[1] in [1 - 3 s, 1.04 + 3 s] with s the relative
+    standard error. D0*[1] = gamma/nu_D* (n2) with gamma = 1 and nu_D* of (n4)."""
+    res = simulate({"system": {"d": d, "M": 1.0, "omega": 1.0, "phi": phi, "alpha": 1.0},
                     "observables": {"D0": True, "msd_segment": 5.0, "msd_fit_from": 2.0},
                     "budget": {"particles": 5000, "intruders": 10000, "duration": 80.0,
                                "equilibration": 1.0, "sample_every": 0.25, "seed": 7}},
                    progress=False)
-    _, d1 = first_sonine(1.0, 1.0, PHI, 1.0, 1.0)
-    ratio = res.D0_star / d1
+    if d == 3:
+        chi0 = chis(phi, 1.0)[1]
+    else:  # Jenkins-Mancini, tracer limit
+        chi0 = 1 / (1 - phi) + 9 / 8 * 0.5 * phi / (1 - phi) ** 2
+    nu_D = 2 * math.pi ** ((d - 1) / 2) / (d * math.gamma(d / 2)) * chi0 / 2 * math.sqrt(2) * 2
+    ratio = res.D0_star * nu_D
     s = res.D0_star_err / res.D0_star
     assert s < 0.01
     assert 1 - 3 * s <= ratio <= 1.04 + 3 * s, (ratio, s)
