@@ -228,3 +228,18 @@ def test_bad_budget_names_the_parameter():
 
     with pytest.raises(ValueError, match="budget"):
         make("fign1", budget="huge")
+
+
+@pytest.mark.slow
+def test_fign2_with_real_dsmc_on_a_tiny_budget(tmp_path, monkeypatch):
+    """The DSMC path end to end (built-in scene fign2, a tiny budget): symbols land in the CSV."""
+    if dsmc_points._dsmc()[0] is None:
+        pytest.skip(dsmc_points._dsmc()[1])
+    monkeypatch.setitem(dsmc_points.BUDGETS, "fast", {
+        "budget.particles": 400, "budget.intruders": 400, "budget.equilibration": 1.0,
+        "budget.duration": 2.0, "budget.batches": 2})
+    res = temperature.build_fign2(tmp_path)
+    assert not any("DSMC" in m for m in res.missing)
+    text = (tmp_path / "fign2.csv").read_text()
+    assert "DSMC, M = 2" in text and "DSMC, M = 0.125" in text
+    assert res.numbers["dsmc_max_rel_dev"] < 0.1
