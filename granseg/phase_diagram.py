@@ -36,8 +36,8 @@ M_XTOL = 1e-9
 #: Refinement codes of a boundary vertex.
 REFINED_NONE, REFINED_IN_M, REFINED_IN_OMEGA = 0, 1, 2
 
-_DEFAULT_OMEGA_RANGE = (0.25, 5.0)
-_DEFAULT_M_RANGE = (0.01, 100.0)
+_DEFAULT_OMEGA_RANGE = (0.5, 5.0)  # the window of figs. fig3-fig6 (the paper prints no axes)
+_DEFAULT_M_RANGE = (0.1, 100.0)
 
 
 @dataclass(frozen=True)
