@@ -12,12 +12,13 @@ generated/). SymPy is never imported at run time.
 from .coefficients import COEFFICIENT_FIELDS, TransportCoefficients, coefficients
 from .thermal_diffusion import thermal_diffusion_factor
 
-__all__ = ["COEFFICIENT_FIELDS", "TransportCoefficients", "coefficients", "phase_diagram",
+__all__ = ["COEFFICIENT_FIELDS", "PhaseDiagram", "TransportCoefficients", "coefficients", "phase_diagram",
            "simulate", "thermal_diffusion_factor"]
 __version__ = "0.1.0"
 
 # Heavier parts load on first use, so that `import granseg` stays fast.
-_LAZY = {"phase_diagram": ("granseg.phase_diagram", "phase_diagram"),
+_LAZY = {"phase_diagram": ("granseg.phase_boundary", "phase_diagram"),
+         "PhaseDiagram": ("granseg.phase_boundary", "PhaseDiagram"),
          "simulate": ("granseg.dsmc", "simulate")}
 
 

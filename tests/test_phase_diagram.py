@@ -8,7 +8,7 @@ from scipy.optimize import brentq
 
 import granseg
 from granseg.cli import main
-from granseg.phase_diagram import (M_XTOL, REFINED_IN_M, REFINED_IN_OMEGA, phase_diagram)
+from granseg.phase_boundary import (M_XTOL, REFINED_IN_M, REFINED_IN_OMEGA, phase_diagram)
 
 WINDOW = dict(omega_range=(0.5, 5.0), M_range=(0.1, 100.0), grid=(120, 120))
 

@@ -89,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from granseg import kernels
     from granseg.parameters import prepare
-    from granseg.phase_diagram import phase_diagram
+    from granseg.phase_boundary import phase_diagram
 
     order = max(kernels.orders(3))
     n = args.grid

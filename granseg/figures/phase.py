@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..phase_diagram import PhaseDiagram, phase_diagram
+from ..phase_boundary import PhaseDiagram, phase_diagram
 from ._common import (SONINE1, SONINE1_NO_DGAMMA, SONINE2, FigureResult, agg_figure, finish,
                       has_order, note_missing, order_missing, save_png, write_csv)
 

@@ -15,8 +15,6 @@ curve, in ``fig5`` below it: the labels are read off the computed sign, never as
 from __future__ import annotations
 
 import math
-import sys
-import types
 from dataclasses import dataclass, field
 
 import contourpy
@@ -284,14 +282,3 @@ def _branches(omega, u, lam, point: _PointLambda, log_M: bool, refine: bool):
         up = point(wm, mm * (1 + 1e-6) + 1e-12)
         above = LABELS.get(int(np.sign(up)), "undetermined") if np.isfinite(up) else "undetermined"
         yield Boundary(w_pts, M_pts, code, closed, above)
-
-
-class _CallableModule(types.ModuleType):
-    """``granseg.phase_diagram`` is both this module and (re-exported) the function: whichever
-    the attribute holds after the import order, ``granseg.phase_diagram(...)`` must work."""
-
-    def __call__(self, *args, **kwargs) -> PhaseDiagram:
-        return phase_diagram(*args, **kwargs)
-
-
-sys.modules[__name__].__class__ = _CallableModule
