@@ -1,7 +1,9 @@
 """The ``granseg`` command line.
 
     granseg coeffs  --d 3 --M 0.125 --omega 2 --phi 0.2 --alpha 0.5 [--alpha0 A] [--order N] [--gstar G|-inf] [--json]
-    granseg figure  NAME [--out DIR]
+    granseg phase   --phi F --alpha A [--gstar G|-inf] [--order N] [...]   (BNE/RBNE boundary)
+    granseg figure  NAME [--out DIR] [--budget fast|paper]
+    granseg reproduce [--out DIR] [--budget fast|paper]                   (every figure)
     granseg simulate SCENE.toml|NAME [...]      (DSMC; see granseg simulate --help)
 
 Bad input prints one line ``granseg: error: ...`` and exits with status 2.
