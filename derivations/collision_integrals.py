@@ -1,0 +1,308 @@
+"""Collision-integral engine: Sonine matrix elements of the Boltzmann-Lorentz operator.
+
+Everything here is *derived* by SymPy from the weak form of the collision operator
+
+    ∫dv1 ψ(v1) J0[F, G](v1) = σ12^(d-1) ∫dv1 ∫dv2 F(v1) G(v2) ∫dσ Θ(σ·g)(σ·g) [ψ(v1') - ψ(v1)],
+    g = v1 - v2,  v1' = v1 - μ(1+α0)(σ·g)σ,  μ = m/(m+m0),
+
+for Maxwellians F ∝ exp(-m0 v1²/2T0) (intruder) and G ∝ exp(-m v2²/2T) (gas) times
+polynomials. No closed form is taken from the literature.
+
+Units (chosen so that the reduced quantities of the paper come out directly):
+n = n0 = 1, m = 2, T = 1, σ = 1, hence v_th = sqrt(2T/m) = 1 and
+ν = n σ^(d-1) sqrt(2T/m) = 1; the intruder has m0 = 2M, T0 = γ, so m0 v²/2T0 = θ v² with
+θ = m0 T/(m T0) = M/γ. Every matrix element is then a closed form in θ, μ, α0, d (plus the
+overall χ0 ((1+ω)/2)^(d-1)); the Sonine indices are plain integer parameters.
+
+Method (one routine, ``_moment``, does every integral):
+1. v1 = G + A g, v2 = G - B g with A = 1/(1+θ), B = θ/(1+θ): the two Gaussians separate,
+   θ v1² + v2² = (1+θ) G² + B g², Jacobian 1.
+2. Frame e1 = ĝ, e2 ⟂ ĝ in the (ĝ, σ) plane, G = G1 e1 + G2 e2 + G⊥ with P = |G⊥|² in
+   d-2 dimensions; σ·ĝ = c, the e2 component of σ is s = sqrt(1-c²).
+3. G moments: <G1^2k> = (2k-1)!! (A/2)^k, the same for G2, <P^k> = ((d-2)/2)_k A^k.
+4. ∫dσ Θ(σ·ĝ)(σ·ĝ)^n = π^((d-1)/2) Γ((n+1)/2)/Γ((n+d)/2);
+   ∫d^dg (B/π)^(d/2) e^(-B g²) g^p = Γ((d+p)/2)/(Γ(d/2) B^(p/2)).
+All Gamma functions combine into π^((d-1)/2)/Γ(d/2) times rational functions of d, so d
+stays symbolic (or is an integer, which is faster). Results are cached (lru_cache).
+
+Public matrix elements (projections onto ψ = V S^(j)(θV²), S^(k) = generalized Laguerre
+polynomials of index d/2, the Sonine polynomials):
+    lorentz_element(j, k)     L_jk = <V S^j | L0 | f0M V S^k>,  L0 X = -χ0 J0[X, fM]
+    coupling_element(j, k)    K_jk = <V S^j | -χ0 J0[f0M, fM V S^k(V²)]>  (gas distortion)
+    thermostat_element(j, k)  F_jk = <V S^j | F | f0M V S^k>,  F = -(ξ²/2)∇²_v, ξ² = ζT/m
+    norm(j)                   <V S^j | f0M V S^j>
+    intruder_cooling_rate()   ζ0* from the energy moment                     (cf. (n6))
+    gas_cooling_rate()        ζ* from the same machinery for gas-gas         (cf. (n5))
+    gas_thermal_frequency()   ν_κ* = <VS|L|fM VS>/<VS|fM VS> of the gas       (cf. (a10))
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sp
+from sympy.polys.domains import QQ
+from sympy.polys.rings import ring
+
+from .symbols import M, alpha, alpha0, chi, chi0, d, gamma, omega, sphere_prefactor
+
+#: Engine variables: theta = m0 T/(m T0), mu = m/(m+m0) (the paper's script-M).
+theta = sp.Symbol("theta", positive=True)
+mu = sp.Symbol("mu", positive=True)
+
+# Internal integration variables: a sparse polynomial ring (fast products), frame
+# variables G1, G2, P, g, c, s and the parameters A = 1/(1+theta), kappa = mu(1+alpha0).
+_FRAME, _G1, _G2, _P, _g, _c, _s, _A, _kap = ring("G1 G2 P g c s A kappa", QQ)
+
+
+# --------------------------------------------------------------------------------------
+# Sonine polynomials
+# --------------------------------------------------------------------------------------
+def sonine_coefficients(k: int, d_: sp.Expr = d) -> tuple[sp.Expr, ...]:
+    """Coefficients s_i of S^(k)(x) = Σ_i s_i x^i, S^(k) = L_k^(d/2) (generalized Laguerre).
+
+    S^(0) = 1, S^(1) = d/2 + 1 - x: the standard Sonine polynomials of kinetic theory.
+    """
+    a = sp.sympify(d_) / 2
+    return tuple(
+        sp.expand((-1) ** i * sp.rf(a + i + 1, k - i) / (sp.factorial(k - i) * sp.factorial(i)))
+        for i in range(k + 1)
+    )
+
+
+def sonine(k: int, x: sp.Expr, d_: sp.Expr = d) -> sp.Expr:
+    """S^(k)(x) as a polynomial in x."""
+    return sum(c * x**i for i, c in enumerate(sonine_coefficients(k, d_)))
+
+
+def _weight_moment(poly_x: sp.Expr, x: sp.Symbol, d_: sp.Expr) -> sp.Expr:
+    """<h> = ∫ x^(d/2) e^(-x) h(x) dx / Γ(d/2+1) for a polynomial h; <x^i> = (d/2+1)_i."""
+    p = sp.Poly(sp.expand(poly_x), x)
+    a = sp.sympify(d_) / 2
+    return sp.expand(sum(c * sp.rf(a + 1, m[0]) for m, c in zip(p.monoms(), p.coeffs())))
+
+
+# --------------------------------------------------------------------------------------
+# The one integral: Gaussian average over (v1, v2) and hemisphere average over sigma
+# --------------------------------------------------------------------------------------
+def _frame_vectors():
+    """(v1, v1', v2) as (e1, e2) components in the collision frame; all carry +G⊥."""
+    B = 1 - _A
+    v1 = (_G1 + _A * _g, _G2)
+    v1p = (_G1 + _A * _g - _kap * _g * _c**2, _G2 - _kap * _g * _c * _s)
+    v2 = (_G1 - B * _g, _G2)
+    return v1, v1p, v2
+
+
+def _dot(u, w):
+    return u[0] * w[0] + u[1] * w[1] + _P
+
+
+@lru_cache(maxsize=None)
+def _d_factor(k: int, lh: int, mh: int, d_: sp.Expr) -> sp.Expr:
+    """d-dependent part of one monomial: <P^k> · σ-integral · g-integral, without
+    π^((d-1)/2)/Γ(d/2), the powers of A and B, and B^(-1/2).
+
+    k: power of P; lh: (power of g)/2; mh: (power of c)/2, before the factor (σ·g) = g c.
+    """
+    h = sp.Rational(1, 2)
+    return sp.cancel(
+        sp.rf((d_ - 2) * h, k)                                  # <P^k> / A^k
+        * sp.factorial(mh) / sp.rf((d_ + 1) * h, mh)           # ∫dσ Θ c^(2mh+1)
+        * sp.rf((d_ + 1) * h, lh)                              # ∫d^dg e^(-Bg²) g^(2lh+1)
+    )
+
+
+@dataclass(frozen=True)
+class _Rat:
+    """num(theta, kappa) / (theta^a (1+theta)^b): the rational part of a moment."""
+
+    num: object
+    a: int
+    b: int
+
+    def __add__(self, other: "_Rat") -> "_Rat":
+        R = self.num.ring
+        th, one = R.gens[0], R.one
+        a, b = max(self.a, other.a), max(self.b, other.b)
+        n = (self.num * th ** (a - self.a) * (one + th) ** (b - self.b)
+             + other.num * th ** (a - other.a) * (one + th) ** (b - other.b))
+        return _Rat(n, a, b).reduced()
+
+    def scaled(self, c, theta_power: int = 0) -> "_Rat":
+        """c theta^theta_power × self, c a domain element."""
+        th = self.num.ring.gens[0]
+        n, a = self.num * c, self.a - theta_power
+        if a < 0:
+            n, a = n * th ** (-a), 0
+        return _Rat(n, a, self.b).reduced()
+
+    def reduced(self) -> "_Rat":
+        R = self.num.ring
+        th = R.gens[0]
+        n, a, b = self.num, self.a, self.b
+        if not n:
+            return _Rat(n, 0, 0)
+        while a and min(m[0] for m in n.itermonoms()) > 0:
+            n, a = n.quo(th), a - 1
+        while b:
+            q, r = n.div(R.one + th)
+            if r:
+                break
+            n, b = q, b - 1
+        return _Rat(n, a, b)
+
+    def as_expr(self, alpha_: sp.Expr = alpha0, factor: bool = True) -> sp.Expr:
+        """The rational part with kappa = mu(1 + alpha_)."""
+        n = self.num.as_expr(theta, mu * (1 + alpha_))
+        if factor:
+            n = sp.factor(n)
+        return n / (theta**self.a * (1 + theta) ** self.b)
+
+
+@lru_cache(maxsize=None)
+def _domain(d_: sp.Expr):
+    """Coefficient domain: QQ for an integer d, QQ(d) for a symbolic one."""
+    return QQ if d_.is_Integer else QQ.frac_field(*sorted(d_.free_symbols, key=str))
+
+
+def _moment(integrand, d_: sp.Expr) -> _Rat:
+    """∫dv1 dv2 f0M fM ∫dσ Θ(σ·g)(σ·g) [integrand] / _common(d) for a polynomial integrand
+    in the frame variables (G1, G2, P, g, c, s): a rational function of theta, kappa, d."""
+    acc: dict[tuple[int, int, int, int, int], object] = {}
+    for (i1, i2, k, l, m, n, ea, ek), coeff in integrand.iterterms():
+        if i1 % 2 or i2 % 2:
+            continue  # odd Gaussian moments vanish
+        if n % 2 or l % 2:
+            raise ValueError("integrand not even in sigma")
+        # <G1^i1 G2^i2 P^k> = (i1-1)!!(i2-1)!! (A/2)^((i1+i2)/2) ((d-2)/2)_k A^k
+        gm = coeff * QQ(int(sp.factorial2(i1 - 1) * sp.factorial2(i2 - 1)), 2 ** ((i1 + i2) // 2))
+        apow = ea + (i1 + i2) // 2 + k
+        for t in range(n // 2 + 1):  # s^(2j) = (1-c²)^j
+            key = (k, l // 2, (m + 2 * t) // 2, apow, ek)
+            acc[key] = acc.get(key, QQ(0)) + gm * QQ(int(sp.binomial(n // 2, t) * (-1) ** t))
+    # A^a B^(-j) = (1+theta)^(j-a) theta^(-j): common denominator theta^J (1+theta)^I.
+    dom = _domain(d_)
+    R, th, ka = ring("theta kappa", dom)
+    J = max((key[1] for key in acc), default=0)
+    I = max((key[3] for key in acc), default=0)
+    num = R.zero
+    for (k, lh, mh, apow, ek), c in acc.items():
+        if not c:
+            continue
+        weight = dom.from_sympy(_d_factor(k, lh, mh, d_)) * dom.convert(c)
+        num += weight * th ** (J - lh) * (R.one + th) ** (I - apow + lh) * ka**ek
+    # The common factor pi^((d-1)/2)/Gamma(d/2) B^(-1/2) is left to ``_common``.
+    return _Rat(num, J, I).reduced()
+
+
+def _common(d_: sp.Expr) -> sp.Expr:
+    """pi^((d-1)/2)/Gamma(d/2) B^(-1/2), B = theta/(1+theta): the factor every moment shares."""
+    return sphere_prefactor(d_) * sp.sqrt((1 + theta) / theta)
+
+
+@lru_cache(maxsize=None)
+def _self_moment(p: int, q: int, d_: sp.Expr) -> _Rat:
+    """W(p,q) = ∫∫∫ [(v1'·v1)(v1'²)^p - (v1²)^(p+1)] (v1²)^q  (intruder X at v1)."""
+    v1, v1p, _ = _frame_vectors()
+    e = (_dot(v1p, v1) * _dot(v1p, v1p) ** p - _dot(v1, v1) ** (p + 1)) * _dot(v1, v1) ** q
+    return _moment(e, d_)
+
+
+@lru_cache(maxsize=None)
+def _coupling_moment(p: int, q: int, d_: sp.Expr) -> _Rat:
+    """Wc(p,q) = ∫∫∫ [(v1'·v2)(v1'²)^p - (v1·v2)(v1²)^p] (v2²)^q  (gas X at v2)."""
+    v1, v1p, v2 = _frame_vectors()
+    e = (_dot(v1p, v2) * _dot(v1p, v1p) ** p - _dot(v1, v2) * _dot(v1, v1) ** p) * _dot(v2, v2) ** q
+    return _moment(e, d_)
+
+
+@lru_cache(maxsize=None)
+def _energy_moment(d_: sp.Expr) -> _Rat:
+    """E = ∫∫∫ [v1'² - v1²]."""
+    v1, v1p, _ = _frame_vectors()
+    return _moment(_dot(v1p, v1p) - _dot(v1, v1), d_)
+
+
+def _combine(moment, sj, sk, theta_powers, d_: sp.Expr) -> _Rat:
+    """Σ_pq s_jp s_kq theta^(tp(p,q)) moment(p, q): a Sonine matrix element's rational part."""
+    dom = _domain(d_)
+    total = None
+    for p, a in enumerate(sj):
+        for q, b in enumerate(sk):
+            term = moment(p, q, d_).scaled(dom.from_sympy(sp.sympify(a * b)), theta_powers(p, q))
+            total = term if total is None else total + term
+    return total
+
+
+def _sigma12() -> sp.Expr:
+    return ((1 + omega) / 2) ** (d - 1)
+
+
+# --------------------------------------------------------------------------------------
+# Public matrix elements (reduced units, see module docstring)
+# --------------------------------------------------------------------------------------
+@lru_cache(maxsize=None)
+def lorentz_element(j: int, k: int, d_: sp.Expr = d) -> sp.Expr:
+    """L_jk = <V S^j(θV²) | L0 | f0M V S^k(θV²)>, L0 X = -χ0 J0[X, fM], in θ, μ, α0."""
+    d_ = sp.sympify(d_)
+    sj, sk = sonine_coefficients(j, d_), sonine_coefficients(k, d_)
+    w = _combine(_self_moment, sj, sk, lambda p, q: p + q, d_)
+    return -chi0 * _sigma12().subs(d, d_) * _common(d_) * w.as_expr(factor=j + k < 3)
+
+
+@lru_cache(maxsize=None)
+def coupling_element(j: int, k: int, d_: sp.Expr = d) -> sp.Expr:
+    """K_jk = <V S^j(θV²) | -χ0 J0[f0M, fM V S^k(V²)]>: the intruder row j fed by the gas's
+    first-order distortion fM V S^k (gas Sonine variable m V²/2T = V²)."""
+    d_ = sp.sympify(d_)
+    sj, sk = sonine_coefficients(j, d_), sonine_coefficients(k, d_)
+    w = _combine(_coupling_moment, sj, sk, lambda p, q: p, d_)
+    return -chi0 * _sigma12().subs(d, d_) * _common(d_) * w.as_expr(factor=j + k < 3)
+
+
+def norm(j: int, d_: sp.Expr = d) -> sp.Expr:
+    """<V S^j | f0M V S^j> = ∫ f0M V² (S^j)² = d (T0/m0) <(S^j)²> = d/(2θ) (d/2+1)_j / j!."""
+    x = sp.Symbol("x")
+    return sp.factor(sp.sympify(d_) / (2 * theta) * _weight_moment(sonine(j, x, d_) ** 2, x, d_))
+
+
+def thermostat_element(j: int, k: int, d_: sp.Expr = d, zeta_star: sp.Expr | None = None) -> sp.Expr:
+    """F_jk = <V S^j | F | f0M V S^k>, F X = -(ξ²/2)∇²_v X, ξ² = ζT/m = ζ*/2 (same
+    acceleration for both species). By parts: ∫ψ F X = -(ξ²/2)∫ X ∇²ψ, and
+    ∇²(V S(θV²)) = 2θ V [(d+2) S' + 2x S''], x = θV²."""
+    if zeta_star is None:
+        zeta_star = sp.Symbol("zeta_star", positive=True)
+    x = sp.Symbol("x")
+    Sj, Sk = sonine(j, x, d_), sonine(k, x, d_)
+    lap = 2 * theta * ((sp.sympify(d_) + 2) * sp.diff(Sj, x) + 2 * x * sp.diff(Sj, x, 2))
+    xi2 = zeta_star / 2
+    # ∫ f0M V² h(x) = d/(2θ) <h>
+    return sp.factor(-xi2 / 2 * sp.sympify(d_) / (2 * theta) * _weight_moment(Sk * lap, x, d_))
+
+
+def intruder_cooling_rate(d_: sp.Expr = d) -> sp.Expr:
+    """ζ0* = -(m0/(d n0 T0 ν)) ∫ V² (χ0 J0[f0M, fM]) = -(2θ/d) χ0 σ12^(d-1) E, in θ, μ, α0."""
+    d_ = sp.sympify(d_)
+    return -2 * theta / d_ * chi0 * _sigma12().subs(d, d_) * _common(d_) * _energy_moment(d_).as_expr()
+
+
+def gas_cooling_rate(d_: sp.Expr = d) -> sp.Expr:
+    """ζ* = -(m/(d n T ν)) ∫ V² χ J[fM, fM]: the same energy moment with θ = 1, μ = 1/2,
+    α0 -> α, σ12 -> σ, χ0 -> χ."""
+    d_ = sp.sympify(d_)
+    e = -2 / d_ * chi * _common(d_) * _energy_moment(d_).as_expr(alpha)
+    return sp.factor(e.subs({theta: 1, mu: sp.Rational(1, 2)}))
+
+
+def gas_thermal_frequency(d_: sp.Expr = d) -> sp.Expr:
+    """ν_κ* = <VS|L|fM V S>/<VS|fM V S> for the gas, L X = -χ(J[X,fM] + J[fM,X]), S = S^(1):
+    the heat-conduction frequency of the heated gas (no ζ term: F_11 = 0)."""
+    sub = {theta: 1, mu: sp.Rational(1, 2), alpha0: alpha, chi0: chi, omega: 1}
+    element = (lorentz_element(1, 1, d_) + coupling_element(1, 1, d_)).subs(sub)
+    return sp.factor(sp.cancel(element / norm(1, d_).subs(theta, 1)))
+
+
+def to_state(expr: sp.Expr) -> sp.Expr:
+    """θ -> M/γ, μ -> 1/(1+M): engine variables in the shared state symbols."""
+    return expr.subs({theta: M / gamma, mu: 1 / (1 + M)})
