@@ -22,12 +22,12 @@ def scene(**kw):
 def test_scene_without_an_effect_runs_a_kernel_without_it():
     full = spec_for(scene(observables={"D0": True, "msd_segment": 1.0, "msd_fit_from": 0.5}))
     assert {"thermostat_kicks", "intruder_streaming", "enskog_chi"} <= set(full.operators)
-    assert "_normal_slow(" in render(full) and "r0[i, 0] +=" in render(full)
+    assert "_normal_slow(" in render(full) and "intr[i, 3] +=" in render(full)
 
     free = spec_for(scene(effects={"thermostat": False}))
     assert "thermostat_kicks" not in free.operators
     src = render(free)
-    assert "_normal" not in src and "tg[" not in src  # no thermostat code at all
+    assert "_normal" not in src and "gas[i, 3] = step" not in src  # no thermostat code
 
     dilute = spec_for(scene(system={"phi": 0.0}))
     assert "enskog_chi" not in dilute.operators and "p[7]" not in render(dilute)
@@ -35,12 +35,12 @@ def test_scene_without_an_effect_runs_a_kernel_without_it():
     assert "enskog_chi" not in boltz.operators
 
     no_d0 = spec_for(scene())
-    assert "intruder_streaming" not in no_d0.operators and "r0[i" not in render(no_d0)
+    assert "intruder_streaming" not in no_d0.operators and "intr[i, 3]" not in render(no_d0)
 
     gas_only = spec_for(scene(observables={"gamma": False, "cooling_rate": False},
                               budget={"intruders": 0}))
     assert gas_only.operators == ["gas_gas_collisions", "enskog_chi", "thermostat_kicks"]
-    assert "v0[i" not in render(gas_only) and "eloss" not in render(gas_only)
+    assert "intr[" not in render(gas_only) and "eloss" not in render(gas_only)
     # alpha = 1: xi^2 = zeta T/m = 0, so the thermostat operator is dropped
     assert "thermostat_kicks" not in spec_for(scene(system={"alpha": 1.0})).operators
 
@@ -49,8 +49,8 @@ def _run_kernel(sc, n_steps):
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
     k = load(spec)
-    k.advance(n_steps, 0, st["v"], st["tg"], st["v0"], st["t0"], st["r0"], st["rb"],
-              st["rng"], st["carry"], st["counts"], su.params)
+    k.advance(n_steps, 0, st["gas"], st["intr"], st["rng"], st["carry"], st["counts"],
+              su.params)
     return st
 
 
@@ -60,15 +60,17 @@ def test_elastic_free_gas_conserves_energy_and_momentum_to_rounding(d):
                effects={"thermostat": False})
     su = setup(sc)
     st0 = initial_state(sc, su)
-    e0, p0 = np.einsum("ij,ij", st0["v"], st0["v"]), st0["v"].sum(axis=0)
-    e00 = 0.5 * su.M * np.einsum("ij,ij", st0["v0"], st0["v0"])
+    v, v0 = st0["gas"][:, :d], st0["intr"][:, :d]
+    e0, p0 = np.einsum("ij,ij", v, v), v.sum(axis=0)
+    e00 = 0.5 * su.M * np.einsum("ij,ij", v0, v0)
     st = _run_kernel(sc, 8000)  # 2/nu: several collisions per particle
     assert st["counts"][1] > 2 * 2000
-    e1 = np.einsum("ij,ij", st["v"], st["v"])
+    v, v0 = st["gas"][:, :d], st["intr"][:, :d]
+    e1 = np.einsum("ij,ij", v, v)
     assert abs(e1 / e0 - 1) < 1e-12
-    assert np.abs(st["v"].sum(axis=0) - p0).max() < 1e-11
+    assert np.abs(v.sum(axis=0) - p0).max() < 1e-11
     # alpha0 = 1: intruder-gas collisions conserve energy in the elastic equilibrium on average
-    e01 = 0.5 * su.M * np.einsum("ij,ij", st["v0"], st["v0"])
+    e01 = 0.5 * su.M * np.einsum("ij,ij", v0, v0)
     assert st["counts"][3] > 1000 and abs(e01 / e00 - 1) < 0.2
 
 

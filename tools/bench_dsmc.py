@@ -49,8 +49,8 @@ def kernel_rate(scene: dict, seconds: float) -> float:
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
     k = load(spec)
-    args = lambda: (st["v"], st["tg"], st["v0"], st["t0"], st["r0"], st["rb"], st["rng"],  # noqa: E731
-                    st["carry"], st["counts"], su.params)
+    args = lambda: (st["gas"], st["intr"], st["rng"], st["carry"], st["counts"],  # noqa: E731
+                    su.params)
     step = k.advance(400, 0, *args())  # compile/warm up, reach the majorants
     c0 = int(st["counts"][1] + st["counts"][3])
     n, t0 = 2000, time.process_time()

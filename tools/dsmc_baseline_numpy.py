@@ -41,7 +41,9 @@ def run(scene, n_steps: int, seed: int = 0) -> tuple[int, float]:
     sc = load_scene(scene)
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
-    v, v0, r0 = st["v"], st["v0"], np.zeros_like(st["v0"])
+    d = su.d
+    v, v0 = st["gas"][:, :d].copy(), st["intr"][:, :d].copy()
+    r0 = np.zeros_like(v0)
     dt, s2, cgg, cig, alpha, alpha0, mu, chi, chi0 = su.params
     if not spec.dense:
         chi = chi0 = 1.0

@@ -1,6 +1,7 @@
 """Checkpoints: the complete state of a run at a block boundary, in one .npz file.
 
-Contents (format 2): every particle array (v, tg, v0, t0, r0, rb), the xoshiro256+ state
+Contents (format 3): the particle rows ``gas`` (N, d+1) = [velocity, kick clock] and
+``intr`` (N0, 2d+2) = [velocity, position, clock, pending bridge variance], the xoshiro256+ state
 ``rng`` (uint64[4]), the NTC remainders and majorants ``carry``, the counters ``counts``,
 the step and block indices, every recorded sample ``ts_*``, and the scene as JSON. Since
 the kernels draw all their randomness from ``rng``, resuming from a checkpoint continues
@@ -17,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-FORMAT = 2
+FORMAT = 3
 
 
 def save(path: Path, arrays: dict[str, np.ndarray], scene: dict[str, Any]) -> None:

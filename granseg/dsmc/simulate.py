@@ -148,21 +148,31 @@ def initial_state(scene: Scene, su: Setup) -> dict[str, np.ndarray]:
     v = gen.standard_normal((N, d))
     v -= v.mean(axis=0)
     v *= math.sqrt(T_TARGET * d * N / np.einsum("ij,ij", v, v))
-    spec = spec_for(scene)
-    n0 = N0 if spec.intruders else 0
+    n0 = N0 if spec_for(scene).intruders else 0
     v0 = gen.standard_normal((n0, d)) * math.sqrt(su.gamma_guess * T_TARGET / su.M)
     s_g = math.sqrt(2 * T_TARGET)
     s_0 = math.sqrt(T_TARGET * (1 + su.gamma_guess / su.M))
+    gas = np.zeros((N, d + 1))  # [velocity, kick clock]
+    gas[:, :d] = v
+    intr = np.zeros((n0, 2 * d + 2))  # [velocity, position, clock, bridge variance]
+    intr[:, :d] = v0
     return {
-        "v": v, "tg": np.zeros(N if spec.thermostat else 0, np.int64),
-        "v0": v0, "t0": np.zeros(n0 if (spec.thermostat or spec.positions) else 0, np.int64),
-        "r0": np.zeros((n0 if spec.positions else 0, d)),
-        "rb": np.zeros(n0 if spec.positions else 0),
+        "gas": gas, "intr": intr,
         "rng": rng_state(b["seed"]),
         "carry": np.array([0.0, 0.0, GMAX_SIGMAS * s_g, GMAX_SIGMAS * s_0, 0.0]),
         "counts": np.zeros(6, np.int64),
         "step": np.int64(0), "block": np.int64(0),
     }
+
+
+def velocities(st: dict[str, np.ndarray], d: int) -> tuple[np.ndarray, np.ndarray]:
+    """Views (gas, intruder) of the velocity columns of the state rows."""
+    return st["gas"][:, :d], st["intr"][:, :d]
+
+
+def positions(st: dict[str, np.ndarray], d: int) -> np.ndarray:
+    """View of the intruders' position columns."""
+    return st["intr"][:, d:2 * d]
 
 
 def _paths(out: "str | Path | None", scene: Scene) -> dict[str, Path] | None:
@@ -203,7 +213,7 @@ def simulate(scene: "str | Path | Mapping[str, Any] | Scene", *,
         ts["msd"] = []
     total = su.n_equil + su.n_prod
     K = sc["observables"]["subensembles"]
-    groups = np.arange(st["v0"].shape[0]) % K
+    groups = np.arange(st["intr"].shape[0]) % K
     counts_g = np.bincount(groups, minlength=K) if spec.positions else None
     p = su.params
     se = su.steps_per_block * p[0]
@@ -220,14 +230,12 @@ def simulate(scene: "str | Path | Mapping[str, Any] | Scene", *,
             blk = int(st["block"])
             prod = blk - su.n_equil
             if spec.positions and prod >= 0 and prod % su.blocks_per_segment == 0:
-                st["r0"][:] = 0.0  # new MSD time origin
-            step = kern.advance(su.steps_per_block, int(st["step"]), st["v"], st["tg"],
-                                st["v0"], st["t0"], st["r0"], st["rb"], st["rng"], st["carry"],
-                                st["counts"], p)
-            kern.sync_all(step, st["v"], st["tg"], st["v0"], st["t0"], st["r0"], st["rb"],
-                          st["rng"], p)
+                positions(st, su.d)[:] = 0.0  # new MSD time origin
+            step = kern.advance(su.steps_per_block, int(st["step"]), st["gas"], st["intr"],
+                                st["rng"], st["carry"], st["counts"], p)
+            kern.sync_all(step, st["gas"], st["intr"], st["rng"], p)
             st["step"] = np.int64(step)
-            _remove_drift(st["v"], st["v0"])
+            _remove_drift(*velocities(st, su.d))
             _record(ts, st, su, spec, step * p[0], groups, counts_g, K)
             if not spec.thermostat:  # free cooling: let the majorants follow the cooling
                 T, T0 = ts["T"][-1], ts["T0"][-1]
@@ -266,9 +274,10 @@ def _remove_drift(v: np.ndarray, v0: np.ndarray) -> None:
 
 
 def _record(ts, st, su: Setup, spec: KernelSpec, t, groups, counts_g, K) -> None:
-    T, a2 = temperature_and_a2(st["v"], 1.0)
-    if st["v0"].size:
-        T0, a20 = temperature_and_a2(st["v0"], su.M)
+    v, v0 = velocities(st, su.d)
+    T, a2 = temperature_and_a2(v, 1.0)
+    if v0.size:
+        T0, a20 = temperature_and_a2(v0, su.M)
     else:
         T0, a20 = math.nan, math.nan
     c = st["counts"]
@@ -277,7 +286,8 @@ def _record(ts, st, su: Setup, spec: KernelSpec, t, groups, counts_g, K) -> None
     for k, val in row.items():
         ts[k].append(val)
     if spec.positions:
-        r2 = np.einsum("ij,ij->i", st["r0"], st["r0"])
+        r = positions(st, su.d)
+        r2 = np.einsum("ij,ij->i", r, r)
         ts["msd"].append(np.bincount(groups, weights=r2, minlength=K) / counts_g)
 
 
@@ -299,7 +309,7 @@ def _write_progress(paths, st, ts, scene_dict, su: Setup) -> None:
     w.writerow(cols)
     n = arrs["t"].size
     se = su.steps_per_block * su.params[0]
-    N = st["v"].shape[0]
+    N = st["gas"].shape[0]
     e_prev = 0.0
     for i in range(n):
         T = arrs["T"][i]
@@ -336,7 +346,7 @@ def _statistics(sc: Scene, su: Setup, spec: KernelSpec, st, ts, complete: bool) 
     T = arrs["T"][prod]
     res.T, res.T_err = batch_mean(T, nb)
     res.a2, res.a2_err = batch_mean(arrs["a2"][prod], nb)
-    N, N0 = b["particles"], st["v0"].shape[0]
+    N, N0 = b["particles"], st["intr"].shape[0]
     tprod = (n - ne) * se
     nu = math.sqrt(2 * res.T)
     # per-particle collision frequencies, in units of nu at the measured T
