@@ -4,7 +4,8 @@
 
 (d, omega, phi) = (3, 2, 0.2), alpha = alpha0 in {1, 0.9, 0.7, 0.5}, M in {1/8, 2}
 (figs fign2, mu2); --extra adds M in {1/5, 1/2} (fig mu15). One process, points in
-sequence; every point checkpoints under --runs (resumable with --resume, bit-identical),
+sequence; every point checkpoints under --runs (resumable with --resume, bit-identical;
+finished points are reused),
 and granseg/data/dsmc_paper_points.{csv,json} are rewritten after every finished point,
 so partial data exist while the run goes. Error bars are one standard error; the target is
 <= 1.5 % on gamma and on D0*(alpha)/D0*(1).
@@ -22,7 +23,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from granseg.dsmc import simulate  # noqa: E402
+from granseg.dsmc import load_scene, simulate  # noqa: E402
 
 ALPHAS = (1.0, 0.9, 0.7, 0.5)
 MAIN_M = (0.125, 2.0)
@@ -124,9 +125,11 @@ def main(argv=None) -> int:
             seed += 1
             sc = scene_for(M, alpha, seed)
             t0 = time.time()
-            if args.collect:
-                done = Path(args.runs) / sc["name"] / "result.json"
-                if not done.exists():
+            done = Path(args.runs) / sc["name"] / "result.json"
+            finished = done.exists() and json.loads(done.read_text())["scene"] == \
+                load_scene(sc).to_dict()
+            if args.collect or (args.resume and finished):
+                if not finished:
                     continue
                 r = argparse.Namespace(**json.loads(done.read_text()))
             else:

@@ -25,6 +25,7 @@ from .scene import Scene
 _TEMPLATES = Path(__file__).with_name("templates")
 _LOCK = threading.Lock()
 _LOADED: dict[str, ModuleType] = {}
+_BY_SPEC: dict[KernelSpec, ModuleType] = {}  # filled below: one render per spec and process
 
 
 @dataclass(frozen=True)
@@ -94,12 +95,18 @@ def cache_dir() -> Path:
 
 
 def load(spec: KernelSpec) -> ModuleType:
-    """Render (if needed), write (once, atomically) and import the kernel module for spec."""
+    """Render (if needed), write (once, atomically) and import the kernel module for spec.
+
+    A process renders each spec once: later edits of the template do not reach a running
+    process (whose driver may not match them)."""
+    if spec in _BY_SPEC:
+        return _BY_SPEC[spec]
     source = render(spec)
     digest = hashlib.sha256(source.encode()).hexdigest()[:16]
     modname = f"granseg_dsmc_kernel_{digest}"
     with _LOCK:
         if modname in _LOADED:
+            _BY_SPEC[spec] = _LOADED[modname]
             return _LOADED[modname]
         path = cache_dir() / f"{modname}.py"
         if not path.exists() or path.read_text() != source:
@@ -112,4 +119,5 @@ def load(spec: KernelSpec) -> ModuleType:
         spec_.loader.exec_module(module)
         module.SOURCE_PATH = str(path)
         _LOADED[modname] = module
+        _BY_SPEC[spec] = module
         return module
