@@ -30,6 +30,8 @@ def test_resume_is_bit_identical(tmp_path):
     assert res["gamma"] == full.gamma and res["D0_star"] == full.D0_star
     lines = (tmp_path / "b" / "ckpt" / "timeseries.csv").read_text().splitlines()
     assert lines[0].startswith("t,phase,T,T0,gamma") and len(lines) == 1 + full.timeseries["t"].size
+    row = lines[-1].split(",")
+    assert row[1] == "prod" and float(row[2]) == full.timeseries["T"][-1]  # plain numbers
 
 
 def test_checkpoint_of_another_scene_is_refused(tmp_path):

@@ -317,10 +317,11 @@ def _write_progress(paths, st, ts, scene_dict, su: Setup) -> None:
         e_prev = arrs["eloss"][i]
         zeta = dE / se / (0.5 * su.d * N * T) / math.sqrt(2 * T)
         msd = arrs["msd"][i].mean() if arrs["msd"].size else ""
-        w.writerow([f"{arrs['t'][i]:.6g}", "equil" if i < su.n_equil else "prod", repr(T),
-                    repr(arrs["T0"][i]), repr(arrs["T0"][i] / T), repr(arrs["a2"][i]),
-                    repr(arrs["a2_0"][i]), repr(zeta), int(arrs["coll_gg"][i]),
-                    int(arrs["coll_ig"][i]), msd if msd == "" else repr(msd)])
+        f = lambda x: repr(float(x))  # noqa: E731  (shortest round-trip text)
+        w.writerow([f"{arrs['t'][i]:.6g}", "equil" if i < su.n_equil else "prod", f(T),
+                    f(arrs["T0"][i]), f(arrs["T0"][i] / T), f(arrs["a2"][i]),
+                    f(arrs["a2_0"][i]), f(zeta), int(arrs["coll_gg"][i]),
+                    int(arrs["coll_ig"][i]), msd if msd == "" else f(msd)])
     tmp = paths["csv"].with_suffix(".csv.tmp")
     tmp.write_text(buf.getvalue())
     os.replace(tmp, paths["csv"])
