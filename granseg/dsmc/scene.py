@@ -44,7 +44,7 @@ SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
 
 def _check(cond: bool, key: str, allowed: str, value: Any) -> None:
     if not cond:
-        raise ValueError(f"{key} = {value!r} is out of range; allowed: {allowed}")
+        raise ValueError(f"{key} = {value!r} is invalid; allowed: {allowed}")
 
 
 def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
@@ -63,10 +63,10 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
         _check(isinstance(s["effects"][k], bool), f"effects.{k}", "true or false", s["effects"][k])
     for k in ("gamma", "D0", "cooling_rate", "a2"):
         _check(isinstance(ob[k], bool), f"observables.{k}", "true or false", ob[k])
-    for k in ("particles", "intruders", "seed", "batches", "subensembles"):
-        _check(isinstance(b.get(k, ob.get(k)), int) and not isinstance(b.get(k, ob.get(k)), bool),
-               f"{'observables' if k == 'subensembles' else 'budget'}.{k}", "an integer",
-               b.get(k, ob.get(k)))
+    for section, k in [("budget", "particles"), ("budget", "intruders"), ("budget", "seed"),
+                       ("budget", "batches"), ("observables", "subensembles")]:
+        x = s[section][k]
+        _check(isinstance(x, int) and not isinstance(x, bool), f"{section}.{k}", "an integer", x)
     _check(b["particles"] >= 2, "budget.particles", ">= 2", b["particles"])
     needs_intruders = ob["gamma"] or ob["D0"]
     _check(b["intruders"] >= (1 if needs_intruders else 0), "budget.intruders",
@@ -162,6 +162,9 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
     """Validate a scene dict (TOML layout) and fill in defaults."""
     if not isinstance(raw, Mapping):
         raise ValueError(f"a scene must be a table/dict, got {type(raw).__name__}")
+    for key in ("name", "description"):
+        if key in raw and not isinstance(raw[key], str):
+            raise ValueError(f"{key} must be a string, got {raw[key]!r}")
     for key in raw:
         if key not in TOP_LEVEL:
             raise ValueError(f"unknown key {key!r}; allowed top-level keys: {sorted(TOP_LEVEL)}")
