@@ -244,3 +244,38 @@ def test_E7_printed_Y2_lacks_the_kinetic_dgamma_term():
     assert sp.diff(ss.Y2_star(D3, printed=True), dgamma) == 0
     assert sp.diff(rows["C0"][1], dgamma) != 0
     assert sp.simplify(gamma**2 * sp.diff(ss.Y2_star(D3), dgamma) - sp.diff(rows["C0"][1], dgamma)) == 0
+
+
+def test_E6_against_dsmc():
+    """Independent data: granseg/data/dsmc_paper_points.csv (DSMC of the heated
+    Enskog-Lorentz equation, d = 3, ω = 2, φ = 0.2, α0 = α < 1). At the measured γ, D0* of the
+    Galerkin solution with N = 4 Sonine polynomials (converged to ~1e-4) is closer to the
+    DSMC D0* with the derived thermostat (F10 ∝ θζ*) than with F scaled by 1/θ (the printed
+    ζ*), at every inelastic point."""
+    import csv
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent.parent / "granseg" / "data" / "dsmc_paper_points.csv"
+    if not path.exists():
+        pytest.skip("no DSMC data")
+    cl = closures.HARD_SPHERES
+    phi_v = sp.Rational(1, 5)
+    N = 4
+    L = sp.Matrix(N, N, lambda j, k: ci.to_state(ci.lorentz_element(j, k, D3)))
+    F = sp.Matrix(N, N, lambda j, k: ci.to_state(ci.thermostat_element(j, k, D3, zeta_star(D3))))
+    src = sp.Matrix(N, 1, lambda j, _: -ci.to_state(ci.norm(0, D3)) if j == 0 else 0)
+    fL, fF, fs = (sp.lambdify((M, omega, alpha, alpha0, gamma, chi, chi0), m) for m in (L, F, src))
+    n_points = 0
+    for row in csv.DictReader(path.open()):
+        a = float(row["alpha"])
+        if a == 1:
+            continue
+        args = (float(row["M"]), 2.0, a, a, float(row["gamma"]),
+                float(cl.chi.subs(phi, phi_v)), float(cl.chi0.subs({phi: phi_v, omega: 2})))
+        theta_v = args[0] / args[4]
+        dsmc = float(row["D0_star"])
+        derived = -args[4] * np.linalg.solve(fL(*args) + fF(*args), fs(*args))[0, 0]
+        printed = -args[4] * np.linalg.solve(fL(*args) + fF(*args) / theta_v, fs(*args))[0, 0]
+        assert abs(derived - dsmc) < abs(printed - dsmc), row
+        n_points += 1
+    assert n_points >= 12
