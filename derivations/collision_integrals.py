@@ -30,6 +30,7 @@ polynomials of index d/2, the Sonine polynomials):
     lorentz_element(j, k)     L_jk = <V S^j | L0 | f0M V S^k>,  L0 X = -χ0 J0[X, fM]
     coupling_element(j, k)    K_jk = <V S^j | -χ0 J0[f0M, fM V S^k(V²)]>  (gas distortion)
     thermostat_element(j, k)  F_jk = <V S^j | F | f0M V S^k>,  F = -(ξ²/2)∇²_v, ξ² = ζT/m
+    transfer_element(j, k)    T_jk: row j of the collisional transfer of a gas gradient fM S^k A
     norm(j)                   <V S^j | f0M V S^j>
     intruder_cooling_rate()   ζ0* from the energy moment                     (cf. (n6))
     gas_cooling_rate()        ζ* from the same machinery for gas-gas         (cf. (n5))
@@ -99,18 +100,25 @@ def _dot(u, w):
 
 
 @lru_cache(maxsize=None)
-def _d_factor(k: int, lh: int, mh: int, d_: sp.Expr) -> sp.Expr:
-    """d-dependent part of one monomial: <P^k> · σ-integral · g-integral, without
-    π^((d-1)/2)/Γ(d/2), the powers of A and B, and B^(-1/2).
+def _d_factor(k: int, l: int, m: int, d_: sp.Expr) -> sp.Expr:
+    """d-dependent part of the monomial P^k g^l c^m (times the weight's (σ·g) = g c):
+    <P^k>/A^k · ∫dσ Θ c^(m+1) · ∫d^dg (B/π)^(d/2) e^(-Bg²) g^(l+1), without the common
+    factor (_common / _common_odd) and the powers of B.
 
-    k: power of P; lh: (power of g)/2; mh: (power of c)/2, before the factor (σ·g) = g c.
+    Even l, m (integrand even in σ): relative to π^((d-1)/2)/Γ(d/2),
+        m!/2 ... = (m/2)!/((d+1)/2)_(m/2) · ((d+1)/2)_(l/2).
+    Odd l, m (integrand odd in σ, e.g. collisional transfer): relative to π^(d/2)/Γ(d/2),
+        (1/2) (3/2)_mh (d/2+1)_lh / (d/2+1)_mh,  mh = (m-1)/2, lh = (l-1)/2.
     """
     h = sp.Rational(1, 2)
-    return sp.cancel(
-        sp.rf((d_ - 2) * h, k)                                  # <P^k> / A^k
-        * sp.factorial(mh) / sp.rf((d_ + 1) * h, mh)           # ∫dσ Θ c^(2mh+1)
-        * sp.rf((d_ + 1) * h, lh)                              # ∫d^dg e^(-Bg²) g^(2lh+1)
-    )
+    perp = sp.rf((d_ - 2) * h, k)                                       # <P^k> / A^k
+    if l % 2 == 0 and m % 2 == 0:
+        return sp.cancel(perp * sp.factorial(m // 2) / sp.rf((d_ + 1) * h, m // 2)
+                         * sp.rf((d_ + 1) * h, l // 2))
+    if l % 2 == 1 and m % 2 == 1:
+        mh, lh = (m - 1) // 2, (l - 1) // 2
+        return sp.cancel(perp * h * sp.rf(3 * h, mh) / sp.rf(d_ * h + 1, mh) * sp.rf(d_ * h + 1, lh))
+    raise ValueError("powers of g and c of different parity")
 
 
 @dataclass(frozen=True)
@@ -167,38 +175,48 @@ def _domain(d_: sp.Expr):
 
 
 def _moment(integrand, d_: sp.Expr) -> _Rat:
-    """∫dv1 dv2 f0M fM ∫dσ Θ(σ·g)(σ·g) [integrand] / _common(d) for a polynomial integrand
-    in the frame variables (G1, G2, P, g, c, s): a rational function of theta, kappa, d."""
+    """∫dv1 dv2 f0M fM ∫dσ Θ(σ·g)(σ·g) [integrand] / common factor, for a polynomial
+    integrand in the frame variables (G1, G2, P, g, c, s): a rational function of theta,
+    kappa, d. The common factor is _common(d) for integrands even in σ and _common_odd(d)
+    for odd ones (the caller knows which)."""
     acc: dict[tuple[int, int, int, int, int], object] = {}
     for (i1, i2, k, l, m, n, ea, ek), coeff in integrand.iterterms():
         if i1 % 2 or i2 % 2:
             continue  # odd Gaussian moments vanish
-        if n % 2 or l % 2:
-            raise ValueError("integrand not even in sigma")
+        if n % 2:
+            raise ValueError("odd power of s survived the G2 average")
         # <G1^i1 G2^i2 P^k> = (i1-1)!!(i2-1)!! (A/2)^((i1+i2)/2) ((d-2)/2)_k A^k
         gm = coeff * QQ(int(sp.factorial2(i1 - 1) * sp.factorial2(i2 - 1)), 2 ** ((i1 + i2) // 2))
         apow = ea + (i1 + i2) // 2 + k
         for t in range(n // 2 + 1):  # s^(2j) = (1-c²)^j
-            key = (k, l // 2, (m + 2 * t) // 2, apow, ek)
+            key = (k, l, m + 2 * t, apow, ek)
             acc[key] = acc.get(key, QQ(0)) + gm * QQ(int(sp.binomial(n // 2, t) * (-1) ** t))
-    # A^a B^(-j) = (1+theta)^(j-a) theta^(-j): common denominator theta^J (1+theta)^I.
+    # g-integral: B^(-l/2) (even) or B^(-(l+1)/2) (odd), B^(-1) = (1+theta)/theta; and
+    # A^a = (1+theta)^(-a): common denominator theta^J (1+theta)^I.
     dom = _domain(d_)
     R, th, ka = ring("theta kappa", dom)
-    J = max((key[1] for key in acc), default=0)
+    wpow = {key: (key[1] + key[1] % 2) // 2 for key in acc}
+    J = max(wpow.values(), default=0)
     I = max((key[3] for key in acc), default=0)
     num = R.zero
-    for (k, lh, mh, apow, ek), c in acc.items():
+    for key, c in acc.items():
         if not c:
             continue
-        weight = dom.from_sympy(_d_factor(k, lh, mh, d_)) * dom.convert(c)
-        num += weight * th ** (J - lh) * (R.one + th) ** (I - apow + lh) * ka**ek
-    # The common factor pi^((d-1)/2)/Gamma(d/2) B^(-1/2) is left to ``_common``.
+        k, l, m, apow, ek = key
+        weight = dom.from_sympy(_d_factor(k, l, m, d_)) * dom.convert(c)
+        num += weight * th ** (J - wpow[key]) * (R.one + th) ** (I - apow + wpow[key]) * ka**ek
     return _Rat(num, J, I).reduced()
 
 
 def _common(d_: sp.Expr) -> sp.Expr:
-    """pi^((d-1)/2)/Gamma(d/2) B^(-1/2), B = theta/(1+theta): the factor every moment shares."""
+    """pi^((d-1)/2)/Gamma(d/2) B^(-1/2), B = theta/(1+theta): the factor every moment even
+    in σ shares."""
     return sphere_prefactor(d_) * sp.sqrt((1 + theta) / theta)
+
+
+def _common_odd(d_: sp.Expr) -> sp.Expr:
+    """pi^(d/2)/Gamma(d/2): the factor of moments odd in σ (collisional transfer)."""
+    return sp.pi ** (d_ / 2) / sp.gamma(d_ / 2)
 
 
 @lru_cache(maxsize=None)
@@ -222,6 +240,19 @@ def _energy_moment(d_: sp.Expr) -> _Rat:
     """E = ∫∫∫ [v1'² - v1²]."""
     v1, v1p, _ = _frame_vectors()
     return _moment(_dot(v1p, v1p) - _dot(v1, v1), d_)
+
+
+@lru_cache(maxsize=None)
+def _transfer_moment(p: int, q: int, d_: sp.Expr) -> _Rat:
+    """Wt(p,q) = ∫∫∫ [(σ·v1')(v1'²)^p - (σ·v1)(v1²)^p] (v2²)^q  (odd in σ)."""
+    v1, v1p, v2 = _frame_vectors()
+    sig = (_c, _s)
+
+    def sdot(u):
+        return sig[0] * u[0] + sig[1] * u[1]
+
+    e = (sdot(v1p) * _dot(v1p, v1p) ** p - sdot(v1) * _dot(v1, v1) ** p) * _dot(v2, v2) ** q
+    return _moment(e, d_)
 
 
 def _combine(moment, sj, sk, theta_powers, d_: sp.Expr) -> _Rat:
@@ -259,6 +290,22 @@ def coupling_element(j: int, k: int, d_: sp.Expr = d) -> sp.Expr:
     sj, sk = sonine_coefficients(j, d_), sonine_coefficients(k, d_)
     w = _combine(_coupling_moment, sj, sk, lambda p, q: p, d_)
     return -chi0 * _sigma12().subs(d, d_) * _common(d_) * w.as_expr(factor=j + k < 3)
+
+
+@lru_cache(maxsize=None)
+def transfer_element(j: int, k: int, d_: sp.Expr = d) -> sp.Expr:
+    """T_jk: row j of the collisional-transfer source from a gas gradient,
+    ∫ V S^j(θV²)·J0^(1) = T_jk A for a gas gradient ∇fM = fM S^k(V²) A.
+
+    J0^(1) is the first-order term of the Enskog-Lorentz operator with the partner at
+    r + σ12 σ, f(r + σ12σ) ≈ f + σ12 σ·∇f. Its weak form is
+    ∫ψ J0^(1) = χ0 σ12^d ∫∫ f0M(v1) (σ·∇f)(v2) ∫dσ Θ(σ·g)(σ·g) [ψ(v1') - ψ(v1)]. The row
+    of a vector equation sums over components, each with a unit gradient: Σ_i (ψ_i, σ_i),
+    i.e. the contraction σ·ψ. The gradient of χ0 is not included here."""
+    d_ = sp.sympify(d_)
+    sj, sk = sonine_coefficients(j, d_), sonine_coefficients(k, d_)
+    w = _combine(_transfer_moment, sj, sk, lambda p, q: p, d_)
+    return chi0 * ((1 + omega) / 2) ** d_ * _common_odd(d_) * w.as_expr(factor=j + k < 3)
 
 
 def norm(j: int, d_: sp.Expr = d) -> sp.Expr:

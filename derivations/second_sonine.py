@@ -25,7 +25,11 @@ giving, with L_jk = lorentz_element(j, k), K_jk = coupling_element(j, k):
     ν3* = ρ0 K01/γ²,  ν6* = ρ1 K11/γ²  (the coupling enters as -a*γ²ν3*, -a*γ²ν6*),
 and the thermostat F, whose only element in the 2×2 block is F10, contributes
 ρ1 σ0 F10 = -θζ* to the (1,0) entry. Checks that pin the map (tests/test_collision_integrals.py):
-ν1* = ν_D*; the kinetic parts of X1*, Y1* come out as printed; ν3* = (a11) exactly.
+ν1* = ν_D*; the kinetic parts of X1*, Y1* come out as printed; ν3* = (a11) exactly. With
+the same map, the collisional-transfer rows derived by the engine equal the collisional parts
+of X1* and γ²X2* exactly. The 𝓒0 rows equal those of Y1* and γ²Y2* up to one common
+factor, namely the replacement χ0 n σ12^d π^(d/2)/Γ(d/2+1) -> φ∂φ(μ0/T) (the revised-Enskog
+μ0 prescription, not derived here). See ``collisional_source_rows``.
 Then C and D are defined by writing ν6* in the printed form (a12), with
 (d+2)(1+θ)D the part of ν6* coming from the constant (d+2)/2 of the gas's S^(1) and C
 the part from its -mV²/2T.
@@ -205,6 +209,22 @@ def kinetic_source_rows(d_: sp.Expr = d) -> dict[str, tuple[sp.Expr, sp.Expr]]:
         "B0": project(-sp.Integer(1)),
         "A0": project(-((x - d_ / 2) - th * pressure(d_))),
         "C0": project(-((x - d_ / 2) * dlng - th * beta(d_))),
+    }
+
+
+def collisional_source_rows(d_: sp.Expr = d) -> dict[str, tuple[sp.Expr, sp.Expr]]:
+    """Rows 0, 1 (scaled by ρ0, ρ1) of the collisional-transfer sources, derived:
+    'A0': the gas's ∇lnT gradient, ∇fM = fM (x2 - d/2)∇lnT = fM (S^0 - S^1)∇lnT; to be
+          compared with the collisional parts of X1* (a4) and γ²X2* (a5);
+    'n':  the gas's ∇ln n gradient, ∇fM = fM ∇ln n, without the ∇χ0 terms and the μ0
+          prescription of the revised Enskog theory; (a6), (a7) carry it with
+          χ0 n σ12^d π^(d/2)/Γ(d/2+1) replaced by φ∂φ(μ0/T)."""
+    d_ = _dim(d_)
+    r0, r1 = _row_factors(d_)
+    T = ci.transfer_element
+    return {
+        "A0": tuple(ci.to_state(r * (T(j, 0, d_) - T(j, 1, d_))) for j, r in enumerate((r0, r1))),
+        "n": tuple(ci.to_state(r * T(j, 0, d_)) for j, r in enumerate((r0, r1))),
     }
 
 

@@ -279,3 +279,33 @@ def test_E6_against_dsmc():
         assert abs(derived - dsmc) < abs(printed - dsmc), row
         n_points += 1
     assert n_points >= 12
+
+
+@pytest.mark.parametrize("d_", [D3, sp.Integer(2), d], ids=str)
+def test_collisional_parts_of_X1_X2_are_derived(d_):
+    """Collisional transfer of the gas's ∇T (collision_integrals.transfer_element), in the
+    map: row 0 = collisional part of X1* (a4) (with its factor φ, cf. E2), row 1 = γ²× the
+    collisional part of X2* (a5). Units n = σ = 1: φ = π^(d/2)/(2^(d-1) d Γ(d/2))."""
+    rows = ss.collisional_source_rows(d_)["A0"]
+    phi_units = sp.pi ** (d_ / 2) / (2 ** (d_ - 1) * d_ * sp.gamma(d_ / 2))
+    x1 = (first_sonine.X1_star(d_) + M * pressure(d_) - gamma).subs(phi, phi_units)
+    x2 = (ss.X2_star(d_) - 1 / gamma).subs(phi, phi_units)
+    assert sp.simplify(rows[0] / x1 - 1) == 0
+    assert sp.simplify(rows[1] / (gamma**2 * x2) - 1) == 0
+
+
+@pytest.mark.parametrize("d_", [D3, sp.Integer(2), d], ids=str)
+def test_collisional_parts_of_Y1_Y2_share_one_factor(d_):
+    """The derived ∇ln n transfer rows and the collisional parts of Y1* (a6), γ²Y2* (a7) are
+    proportional with the same (θ-independent) factor in both rows. That factor is
+    dmu0/(χ0 n σ12^d π^(d/2)/Γ(d/2+1)). Its denominator is the low-density excess of
+    n ∂n(μ0/T), the excluded volume, so the factor → 1 for φ → 0."""
+    r0, r1 = ss.collisional_source_rows(d_)["n"]
+    y1 = (gamma + M) / (2 * (1 + M)) * dmu0 * (1 + alpha0)
+    y2 = gamma**2 * ss.Y2_star(d_, printed=True)
+    factor = dmu0 / (chi0 * ((1 + omega) / 2) ** d_ * sp.pi ** (d_ / 2) / sp.gamma(d_ / 2 + 1))
+    assert sp.simplify(y1 / r0 - factor) == 0
+    assert sp.simplify(y2 / r1 - factor) == 0
+    if d_ == 3:  # χ0 n σ12^3 (4π/3) = χ0 (1+ω)^3 φ; with (7.3), (7.4) the factor -> 1 at φ -> 0
+        cl = closures.HARD_SPHERES
+        assert sp.limit(cl.dmu0 / (cl.chi0 * (1 + omega) ** 3 * phi), phi, 0) == 1
