@@ -308,4 +308,4 @@ def test_collisional_parts_of_Y1_Y2_share_one_factor(d_):
     assert sp.simplify(y2 / r1 - factor) == 0
     if d_ == 3:  # χ0 n σ12^3 (4π/3) = χ0 (1+ω)^3 φ; with (7.3), (7.4) the factor -> 1 at φ -> 0
         cl = closures.HARD_SPHERES
-        assert sp.limit(cl.dmu0 / (cl.chi0 * (1 + omega) ** 3 * phi), phi, 0) == 1
+        assert sp.simplify(sp.limit(cl.dmu0 / (cl.chi0 * (1 + omega) ** 3 * phi), phi, 0)) == 1
