@@ -3,7 +3,7 @@
 The collision frequencies the paper takes from its Ref. [GF09] (ν1*, ν2*, ν4*, ν5*, and
 C, D inside ν6*) are derived here from ``collision_integrals``; ν3* (a11) is derived too
 and checked equal to the printed form. The sources X1*, X2*, Y1*, Y2*, a*, c*, ν_κ* are
-used as printed, up to the errata below.
+used as printed, up to the errata below (their collisional parts are checked, see below).
 
 Integral equations (heated steady state, so no ζ-derivative terms): each coefficient
 X of f0^(1) = 𝓐0·∇lnT + 𝓑0·∇ln n0 + 𝓒0·∇ln n obeys
@@ -24,8 +24,8 @@ giving, with L_jk = lorentz_element(j, k), K_jk = coupling_element(j, k):
     ν1* = ρ0 σ0 L00,  ν2* = ρ0 σ1 L01,  ν5* = ρ1 σ0 L10,  ν4* = ρ1 σ1 L11,
     ν3* = ρ0 K01/γ²,  ν6* = ρ1 K11/γ²  (the coupling enters as -a*γ²ν3*, -a*γ²ν6*),
 and the thermostat F, whose only element in the 2×2 block is F10, contributes
-ρ1 σ0 F10 = -θζ* to the (1,0) entry. Checks that pin the map (tests/test_collision_integrals.py):
-ν1* = ν_D*; the kinetic parts of X1*, Y1* come out as printed; ν3* = (a11) exactly. With
+ρ1 σ0 F10 = -θζ* to the (1,0) entry. Checks that pin the map (tests/test_collision_integrals.py,
+tests/test_second_sonine_limits.py): ν1* = ν_D*; the kinetic parts of X1*, Y1* come out as printed; ν3* = (a11) exactly. With
 the same map, the collisional-transfer rows derived by the engine equal the collisional parts
 of X1* and γ²X2* exactly. The 𝓒0 rows equal those of Y1* and γ²Y2* up to one common
 factor, namely the replacement χ0 n σ12^d π^(d/2)/Γ(d/2+1) -> φ∂φ(μ0/T) (the revised-Enskog
@@ -62,7 +62,7 @@ from .cooling_rates import zeta_star
 from .equation_of_state import beta, pressure
 from .first_sonine import X1_star, Y1_star
 from .symbols import (
-    M, alpha, alpha0, chi, chi0, d, dchi, dgamma, dmu0, gamma, mass_fractions, omega, phi,
+    alpha, alpha0, chi, chi0, d, dchi, dgamma, dmu0, gamma, mass_fractions, omega, phi,
     sphere_prefactor, theta,
 )
 
