@@ -1,14 +1,14 @@
 # GENERATED FILE - DO NOT EDIT.
 # Emitted by tools/regenerate.py from the SymPy derivations
-#   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py
+#   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/collision_integrals.py, derivations/second_sonine.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: d1a24403febbff85c3f96ce95d3a3e096855ef3e151a6dd44f5a809589bbea0c
+# sources-sha256: 13a4310f87391cbbff166bb5ceff676f8aac19526aeaabff9dff9ca327d394a7
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0)).
 
 Every function is a numba ``@njit(cache=True)`` scalar kernel except ``evaluate``,
 which loops over flat parameter arrays and runs the whole chain
-closures -> gamma (n4.1) -> d gamma/d phi (n7) -> transport (order 1) -> Lambda (4).
+closures -> gamma (n4.1) -> d gamma/d phi (n7) -> transport (order 1, 2) -> Lambda (4).
 """
 import math
 
@@ -17,7 +17,7 @@ from numba import njit
 
 D = 2
 #: Sonine orders emitted for this dimension.
-ORDERS = (1,)
+ORDERS = (1, 2,)
 #: Whether the closure provides the intruder chemical potential (needed by D* for phi > 0).
 HAS_MU0 = False
 #: Columns of the array filled by ``evaluate``.
@@ -140,6 +140,85 @@ def transport_sonine1(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, ch
 
 
 @njit(cache=True)
+def transport_sonine2(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, chi0, dchi0, dmu0):
+    """(D0*, D^T*, D*) in the second Sonine approximation. (a1)-(a12)"""
+    t0 = omega + 1
+    t1 = t0**2
+    t2 = 1/gamma
+    t3 = M*t2
+    t4 = t3 + 1
+    t5 = M + 1
+    t6 = t5**(-2)
+    t7 = 12*t6
+    t8 = 1/t5
+    t9 = 39*t8
+    t10 = M**2
+    t11 = gamma**(-2)
+    t12 = t10*t11
+    t13 = alpha0*t6
+    t14 = 24*t13
+    t15 = alpha0**2
+    t16 = t15*t7
+    t17 = 24*t3*t6
+    t18 = t3*t8
+    t19 = t13*t3
+    t20 = alpha0*t8
+    t21 = t20*t3
+    t22 = 30*t12
+    t23 = -alpha0*t9 + t12*t14 + t12*t16 + t12*t7 + 24*t12 + t14 + t15*t17 + t16 + t17 - 69*t18 + 48*t19 - t20*t22 - 69*t21 - t22*t8 + 68*t3 + t7 - t9 + 41
+    t24 = alpha0 + 1
+    t25 = t24**2*t6
+    t26 = 1/M
+    t27 = gamma*t26
+    t28 = math.sqrt(math.pi)
+    t29 = math.sqrt(2)
+    t30 = t29*(1 - alpha**2)
+    t31 = (1.0/math.sqrt(M))
+    t32 = math.sqrt(gamma)
+    t33 = (1.0/math.sqrt(t4))
+    t34 = 8*t3
+    t35 = 4*t6
+    t36 = 13*t8
+    t37 = 8*t13
+    t38 = t15*t35
+    t39 = t34*t6
+    t40 = 4*t8
+    t41 = alpha0*t40
+    t42 = t0*t33
+    t43 = t28*t31
+    t44 = t42*t43
+    t45 = chi0*t24
+    t46 = t45*t8
+    t47 = ((1.0/4.0))*t46
+    t48 = 1/(((1.0/32.0))*math.pi*chi0**2*t1*t23*t25*t27/t4 - t32*t44*t47*(-(1.0/2.0)*chi*t28*t3*t30 + ((1.0/8.0))*chi0*t0*t24*t28*t31*t32*t33*t8*(-alpha0*t36 + t12*t35 + t12*t37 + t12*t38 - t12*t40 - t12*t41 + t15*t39 - 17*t18 + 16*t19 - 17*t21 + t34 + t35 - t36 + t37 + t38 + t39 + 11)))
+    t49 = math.sqrt(t4)**-3
+    t50 = t0*t46*t49
+    t51 = gamma**(-3)
+    t52 = 9*alpha0
+    t53 = M*t6
+    t54 = 3*alpha0
+    t55 = t10*t35 + t53*(-t52 - 1) + t6*(6*t15 + t54 + 1)
+    t56 = phi*t1
+    t57 = ((1.0/8.0))*t8
+    t58 = alpha + 1
+    t59 = 2*alpha
+    t60 = chi*phi
+    t61 = math.sqrt(M)**3/(chi*t58*((19.0/8.0) - (15.0/8.0)*alpha))
+    t62 = t29*t61*(((3.0/8.0))*t58**2*t60*(t59 - 1) + 1)
+    t63 = math.sqrt(gamma)**5
+    t64 = t50*(t18 + t20 + t21 + t8 - 1)*(t3*t40 + t3*t41 + t40 + t41 + 1)/t63
+    t65 = t44*t47*t63
+    t66 = t42/t32
+    t67 = 2*chi
+    t68 = alpha*phi*t30*t61*(dchi*phi + t67)
+    t69 = dchi*phi**2
+    D0 = ((1.0/16.0))*math.sqrt(gamma)**3*t23*t43*t48*t50
+    DT = t48*(((1.0/16.0))*chi0*t0*t23*t24*t28*t31*t32*t49*t8*(((1.0/2.0))*M*t46*t56 - M*(t58*t60 + 1) + gamma + t47*t62*t66) - t65*(t10*t45*t51*t56*t57*(6*t25 + t27*(t55 - 4)) + t2 + ((3.0/16.0))*t62*t64))
+    Dm = t48*(((1.0/16.0))*chi0*t0*t23*t24*t28*t31*t32*t49*t8*(-M*(alpha*t69 + phi*t67 + t59*t60 + t69 + 1) + dgamma*phi + dmu0*t24*(M + gamma)/(2*M + 2) - (3.0/32.0)*t46*t66*t68) - t65*(dgamma*phi*t11 + dmu0*t24*t26*t57*(3*M**3*t25*t51 + t12*t55 - 4*t3*t4 + t3*(10*t10*t6 + t53*(11 - t52) + t6*(3*t15 - t54 + 4))) - (9.0/128.0)*t64*t68))
+    return (D0, DT, Dm)
+
+
+@njit(cache=True)
 def solve_gamma(M, omega, alpha, alpha0, chi, chi0):
     """Root of F(gamma) = gamma zeta0* - M zeta* (n4.1); returns (gamma, iterations).
 
@@ -193,6 +272,10 @@ def evaluate(M, omega, phi, alpha, alpha0, gstar, order, use_dgamma, equipartiti
         )
         if order == 1:
             D0, DT, Dm = transport_sonine1(
+                M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
+            )
+        elif order == 2:
+            D0, DT, Dm = transport_sonine2(
                 M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
             )
         else:

@@ -1,14 +1,14 @@
 # GENERATED FILE - DO NOT EDIT.
 # Emitted by tools/regenerate.py from the SymPy derivations
-#   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py
+#   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/collision_integrals.py, derivations/second_sonine.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: d1a24403febbff85c3f96ce95d3a3e096855ef3e151a6dd44f5a809589bbea0c
+# sources-sha256: 13a4310f87391cbbff166bb5ceff676f8aac19526aeaabff9dff9ca327d394a7
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 3 (hard spheres: Carnahan-Starling (7.2), BMCSL (7.3), (7.4)).
 
 Every function is a numba ``@njit(cache=True)`` scalar kernel except ``evaluate``,
 which loops over flat parameter arrays and runs the whole chain
-closures -> gamma (n4.1) -> d gamma/d phi (n7) -> transport (order 1) -> Lambda (4).
+closures -> gamma (n4.1) -> d gamma/d phi (n7) -> transport (order 1, 2) -> Lambda (4).
 """
 import math
 
@@ -17,7 +17,7 @@ from numba import njit
 
 D = 3
 #: Sonine orders emitted for this dimension.
-ORDERS = (1,)
+ORDERS = (1, 2,)
 #: Whether the closure provides the intruder chemical potential (needed by D* for phi > 0).
 HAS_MU0 = True
 #: Columns of the array filled by ``evaluate``.
@@ -154,6 +154,87 @@ def transport_sonine1(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, ch
 
 
 @njit(cache=True)
+def transport_sonine2(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, chi0, dchi0, dmu0):
+    """(D0*, D^T*, D*) in the second Sonine approximation. (a1)-(a12)"""
+    t0 = omega + 1
+    t1 = 1/gamma
+    t2 = M*t1
+    t3 = t2 + 1
+    t4 = M + 1
+    t5 = t4**(-2)
+    t6 = 12*t5
+    t7 = 1/t4
+    t8 = 42*t7
+    t9 = M**2
+    t10 = gamma**(-2)
+    t11 = t10*t9
+    t12 = alpha0*t5
+    t13 = 24*t12
+    t14 = alpha0**2
+    t15 = t14*t6
+    t16 = t2*t5
+    t17 = 24*t16
+    t18 = t2*t7
+    t19 = t12*t2
+    t20 = alpha0*t7
+    t21 = t2*t20
+    t22 = t11*t7
+    t23 = t11*t20
+    t24 = -alpha0*t8 + t11*t13 + t11*t15 + t11*t6 + 30*t11 + t13 + t14*t17 + t15 + t17 - 75*t18 + 48*t19 + 82*t2 - 75*t21 - 33*t22 - 33*t23 + t6 - t8 + 49
+    t25 = alpha0 + 1
+    t26 = t25**2*t5
+    t27 = 1/M
+    t28 = gamma*t27
+    t29 = math.sqrt(math.pi)
+    t30 = math.sqrt(2)
+    t31 = t30*(1 - alpha**2)
+    t32 = (1.0/math.sqrt(M))
+    t33 = math.sqrt(gamma)
+    t34 = t0**2
+    t35 = (1.0/math.sqrt(t3))
+    t36 = 4*t5
+    t37 = 14*t7
+    t38 = 8*t12
+    t39 = t14*t36
+    t40 = 8*t16
+    t41 = chi0*t25*t7
+    t42 = t34*t41
+    t43 = t35*t42
+    t44 = t29*t32
+    t45 = t43*t44
+    t46 = 1/(((1.0/90.0))*math.pi*chi0**2*t0**4*t24*t26*t28/t3 - (1.0/6.0)*t33*t45*(-(2.0/3.0)*chi*t2*t29*t31 + ((1.0/15.0))*chi0*t25*t29*t32*t33*t34*t35*t7*(-alpha0*t37 + t11*t36 + t11*t38 + t11*t39 + t14*t40 - 19*t18 + 16*t19 + 10*t2 - 19*t21 - 5*t22 - 5*t23 + t36 - t37 + t38 + t39 + t40 + 13)))
+    t47 = math.sqrt(t3)**-3
+    t48 = t42*t47
+    t49 = gamma**(-3)
+    t50 = t5*t9
+    t51 = 9*alpha0
+    t52 = M*t5
+    t53 = 3*alpha0
+    t54 = t5*(6*t14 + t53 + 2) + 5*t50 + t52*(1 - t51)
+    t55 = ((1.0/10.0))*t7
+    t56 = phi*t0**3
+    t57 = alpha + 1
+    t58 = 2*alpha
+    t59 = chi*phi
+    t60 = math.sqrt(M)**3/(chi*t57*((49.0/16.0) - (33.0/16.0)*alpha))
+    t61 = t30*t60*(((3.0/5.0))*t57**2*t59*(t58 - 1) + 1)
+    t62 = math.sqrt(gamma)**5
+    t63 = 4*t7
+    t64 = alpha0*t63
+    t65 = t48*(t18 + t20 + t21 + t7 - 1)*(t2*t63 + t2*t64 + t63 + t64 + 1)/t62
+    t66 = ((1.0/6.0))*t45*t62
+    t67 = 2*chi
+    t68 = t43/t33
+    t69 = alpha*phi*t31*t60*(dchi*phi + t67)
+    t70 = 4*t59
+    t71 = dchi*phi**2
+    D0 = ((1.0/30.0))*math.sqrt(gamma)**3*t24*t44*t46*t48
+    DT = t46*(((1.0/30.0))*chi0*t24*t25*t29*t32*t33*t34*t47*t7*(((1.0/2.0))*M*t41*t56 - M*(phi*t57*t67 + 1) + gamma + ((5.0/32.0))*t61*t68) - t66*(chi0*t25*t49*t55*t56*t9*(6*t26 + t28*(t54 - 5)) + t1 + ((3.0/32.0))*t61*t65))
+    Dm = t46*(((1.0/30.0))*chi0*t24*t25*t29*t32*t33*t34*t47*t7*(-M*(alpha*t70 + t58*t71 + t70 + 2*t71 + 1) + dgamma*phi + dmu0*t25*(M + gamma)/(2*M + 2) - (3.0/32.0)*t68*t69) - t66*(dgamma*phi*t10 + dmu0*t25*t27*t55*(3*M**3*t26*t49 + t11*t54 - 5*t2*t3 + t2*(t5*(3*t14 - t53 + 5) + 11*t50 + t52*(13 - t51))) - (9.0/160.0)*t65*t69))
+    return (D0, DT, Dm)
+
+
+@njit(cache=True)
 def solve_gamma(M, omega, alpha, alpha0, chi, chi0):
     """Root of F(gamma) = gamma zeta0* - M zeta* (n4.1); returns (gamma, iterations).
 
@@ -207,6 +288,10 @@ def evaluate(M, omega, phi, alpha, alpha0, gstar, order, use_dgamma, equipartiti
         )
         if order == 1:
             D0, DT, Dm = transport_sonine1(
+                M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
+            )
+        elif order == 2:
+            D0, DT, Dm = transport_sonine2(
                 M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
             )
         else:
