@@ -2,7 +2,7 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/collision_integrals.py, derivations/second_sonine.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 13a4310f87391cbbff166bb5ceff676f8aac19526aeaabff9dff9ca327d394a7
+# sources-sha256: 4235fc0ba128f8a212b255e8a61ff0c176d867462a091027963caf0e28e681e8
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 3 (hard spheres: Carnahan-Starling (7.2), BMCSL (7.3), (7.4)).
 
@@ -243,6 +243,8 @@ def solve_gamma(M, omega, alpha, alpha0, chi, chi0):
     monotonically onto it: no starting-guess luck, quadratic convergence.
     """
     lo = gamma_min(M, alpha0)
+    if residual(lo, M, omega, alpha, alpha0, chi, chi0) >= 0.0:
+        return lo, 0  # zeta* = 0 (alpha = 1): the root is gamma_min itself
     hi = max(2.0 * lo, lo + 1.0)
     iterations = 0
     while residual(hi, M, omega, alpha, alpha0, chi, chi0) < 0.0:
@@ -256,9 +258,11 @@ def solve_gamma(M, omega, alpha, alpha0, chi, chi0):
             break
         step = f / residual_dgamma(g, M, omega, alpha, alpha0, chi, chi0)
         g_new = g - step
-        if g_new <= lo:
+        if g_new < lo:  # only by round-off, when the root sits at gamma_min
             g_new = 0.5 * (g + lo)
-        if g - g_new <= 4e-16 * g:
+        if g - g_new <= 1e-14 * g:
+            # Quadratic convergence: after a step this small the error is ~(1e-14)^2,
+            # below the residual's round-off, which would only stall further steps.
             g = g_new
             break
         g = g_new
