@@ -1,8 +1,8 @@
 # GENERATED FILE - DO NOT EDIT.
 # Emitted by tools/regenerate.py from the SymPy derivations
-#   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/collision_integrals.py, derivations/second_sonine.py
+#   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 4235fc0ba128f8a212b255e8a61ff0c176d867462a091027963caf0e28e681e8
+# sources-sha256: 3e01ef407c9b5dce8560a490d42273b381a4a4b0f3fc4f263d7466035732ab02
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0)).
 
@@ -125,7 +125,7 @@ def thermal_diffusion_factor(p_star, beta, D0_star, D_star, DT_star, gstar):
 
 @njit(cache=True)
 def transport_sonine1(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, chi0, dchi0, dmu0):
-    """(D0*, D^T*, D*) in the first Sonine approximation. (n2), (n3), (5)"""
+    """(D0*, D^T*, D*) in Sonine order 1. (n2), (n3), (5)"""
     t0 = alpha0 + 1
     t1 = M + gamma
     t2 = M + 1
@@ -141,7 +141,7 @@ def transport_sonine1(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, ch
 
 @njit(cache=True)
 def transport_sonine2(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, chi0, dchi0, dmu0):
-    """(D0*, D^T*, D*) in the second Sonine approximation. (a1)-(a12)"""
+    """(D0*, D^T*, D*) in Sonine order 2. (a1)-(a12)"""
     t0 = omega + 1
     t1 = t0**2
     t2 = 1/gamma

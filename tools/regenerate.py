@@ -35,6 +35,13 @@ FIELDS = (
 )
 
 
+#: Sonine orders and the derivation module whose coefficients(d) gives (D0*, D^T*, D*).
+#: A new order is one more entry here (and its derivation module).
+SONINE_ORDERS = {1: "derivations.first_sonine", 2: "derivations.second_sonine"}
+SONINE_LABELS = {1: "(n2), (n3), (5)", 2: "(a1)-(a12)"}
+SONINE_EXTRA_SOURCES = {2: ["derivations/collision_integrals.py"]}
+
+
 @dataclass
 class Function:
     name: str
@@ -119,22 +126,16 @@ def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
                                               and [tdf.p, tdf.b, tdf.D0, tdf.D, tdf.DT, tdf.g]),
              {"lam": tdf.thermal_diffusion_factor()}, "Lambda. (4)"),
     ]
-    orders = [1]
-    c1 = first_sonine.coefficients(d)
-    fns.append(emit("transport_sonine1", list(STATE),
-                    {"D0": c1["D0_star"], "DT": c1["DT_star"], "Dm": c1["D_star"]},
-                    "(D0*, D^T*, D*) in the first Sonine approximation. (n2), (n3), (5)"))
-    try:
-        second = importlib.import_module("derivations.second_sonine")
-    except ModuleNotFoundError:
-        second = None
-    if second is not None:
-        c2 = second.coefficients(d)
-        sources += ["derivations/collision_integrals.py", "derivations/second_sonine.py"]
-        orders.append(2)
-        fns.append(emit("transport_sonine2", list(STATE),
-                        {"D0": c2["D0_star"], "DT": c2["DT_star"], "Dm": c2["D_star"]},
-                        "(D0*, D^T*, D*) in the second Sonine approximation. (a1)-(a12)"))
+    orders = []
+    for order, module_name in SONINE_ORDERS.items():
+        c = importlib.import_module(module_name).coefficients(d)
+        for path in [module_name.replace(".", "/") + ".py", *SONINE_EXTRA_SOURCES.get(order, [])]:
+            if path not in sources:
+                sources.append(path)
+        orders.append(order)
+        fns.append(emit(f"transport_sonine{order}", list(STATE),
+                        {"D0": c["D0_star"], "DT": c["DT_star"], "Dm": c["D_star"]},
+                        f"(D0*, D^T*, D*) in Sonine order {order}. {SONINE_LABELS[order]}"))
     return fns, orders, sources
 
 
