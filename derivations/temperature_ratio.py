@@ -16,7 +16,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .cooling_rates import zeta0_star, zeta_star
-from .symbols import M, alpha0, chi, chi0, d, dchi, dchi0, gamma, phi
+from .symbols import M, alpha0, chi, chi0, d, dchi, dchi0, gamma
 
 
 def residual(d_: sp.Expr = d) -> sp.Expr:

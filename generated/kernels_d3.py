@@ -2,7 +2,7 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 3e01ef407c9b5dce8560a490d42273b381a4a4b0f3fc4f263d7466035732ab02
+# sources-sha256: de73f4b9a9ff325e6e7fb8482ac8d3a8e178cd5389da9599bbd9273557bd9194
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 3 (hard spheres: Carnahan-Starling (7.2), BMCSL (7.3), (7.4)).
 

@@ -102,8 +102,11 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(_join_negative_values(list(sys.argv[1:] if argv is None else argv)))
     try:
         return int(args.func(args) or 0)
-    except (ValueError, FloatingPointError, FileNotFoundError) as exc:
+    except (ValueError, FloatingPointError, OSError) as exc:
         print(f"granseg: error: {exc}", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print("granseg: error: out of memory (reduce the grid, the particle number or the sweep)", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("granseg: interrupted", file=sys.stderr)

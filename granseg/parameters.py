@@ -6,13 +6,17 @@ NaN can leave the API silently.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 #: Upper end (exclusive) of the solid fraction per dimension: random close packing.
 PHI_MAX = {3: 0.64, 2: 0.82}
+#: Mass and size ratios: positive, and within the box where the double-precision kernels
+#: are tested to stay finite and accurate (tests/test_extremes.py); outside it the
+#: transport coefficients under- or overflow long before the physics is of interest.
+M_RANGE = (1e-12, 1e12)
+OMEGA_RANGE = (1e-4, 1e4)
 DIMENSIONS = tuple(sorted(PHI_MAX))
 
 
@@ -70,8 +74,8 @@ def prepare(d, M, omega, phi, alpha, alpha0=None, gstar=0.0) -> Parameters:
     arrays = {name: _as_array(name, v) for name, v in
               (("M", M), ("omega", omega), ("phi", phi), ("alpha", alpha),
                ("alpha0", alpha if alpha0 is None else alpha0), ("gstar", gstar))}
-    check_range("M", arrays["M"], 0.0, math.inf, lo_open=True, hi_open=True)
-    check_range("omega", arrays["omega"], 0.0, math.inf, lo_open=True, hi_open=True)
+    check_range("M", arrays["M"], *M_RANGE, lo_open=False, hi_open=False)
+    check_range("omega", arrays["omega"], *OMEGA_RANGE, lo_open=False, hi_open=False)
     check_range("phi", arrays["phi"], 0.0, PHI_MAX[d], lo_open=False, hi_open=True)
     check_range("alpha", arrays["alpha"], 0.0, 1.0, lo_open=True, hi_open=False)
     check_range("alpha0", arrays["alpha0"], 0.0, 1.0, lo_open=True, hi_open=False)

@@ -169,10 +169,19 @@ class PhaseDiagram:
         return prepare(s["d"], M, omega, s["phi"], s["alpha"], s["alpha0"], s["gstar"])
 
 
+#: Upper bound on grid nodes: ~14 float64 fields per node, so ~1.8 GB at the bound.
+MAX_GRID_POINTS = 16_000_000
+
+
 def _grid_Lambda(p: Parameters, *, order: int, dgamma: bool, equipartition: bool) -> np.ndarray:
-    """Lambda on validated parameters; non-finite values become NaN (masked downstream)."""
+    """Lambda on validated parameters; a non-finite value raises (no NaN leaves the API)."""
     lam = kernels.evaluate(p, order, dgamma=dgamma, equipartition=equipartition)["Lambda"]
-    return np.where(np.isfinite(lam), lam, np.nan)
+    bad = ~np.isfinite(lam)
+    if np.any(bad):
+        i, j = np.argwhere(bad)[0]
+        raise FloatingPointError(f"Lambda is not finite at omega = {float(np.broadcast_to(p.omega, lam.shape)[i, j]):g}, "
+                                 f"M = {float(np.broadcast_to(p.M, lam.shape)[i, j]):g}")
+    return lam
 
 
 def _brent(f, a: float, b: float, xtol: float = M_XTOL) -> float:
@@ -228,6 +237,9 @@ def phase_diagram(d: int = 3, phi: float = 0.1, alpha: float = 0.8, alpha0: floa
         raise ValueError(f"grid must be a pair (n_omega, n_M) of integers, got {grid!r}") from None
     if n_w < 3 or n_m < 3:
         raise ValueError(f"grid = ({n_w}, {n_m}): each of n_omega, n_M must be >= 3")
+    if n_w * n_m > MAX_GRID_POINTS:
+        raise ValueError(f"grid = ({n_w}, {n_m}) has {n_w * n_m:.3g} nodes; allowed at most "
+                         f"{MAX_GRID_POINTS:.3g} (about 4000 x 4000; each node holds ~14 doubles)")
     for name, v in (("phi", phi), ("alpha", alpha), ("alpha0", alpha0), ("gstar", gstar)):
         if v is not None and np.ndim(v) != 0:
             raise ValueError(f"{name} must be a scalar for a phase diagram, got shape {np.shape(v)}")

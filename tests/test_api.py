@@ -94,3 +94,21 @@ def test_cli_bad_input_is_one_line_exit_2(argv):
     assert out.returncode == 2
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and "error" in lines[0] and "Traceback" not in out.stderr
+
+
+def test_cli_out_pointing_at_a_file_is_one_line_exit_2(tmp_path):
+    target = tmp_path / "a_file"
+    target.write_text("")
+    out = subprocess.run([sys.executable, "-m", "granseg", "figure", "fign1", "--out", str(target)],
+                         capture_output=True, text=True)
+    assert out.returncode == 2 and len(out.stderr.strip().splitlines()) == 1
+    assert "Traceback" not in out.stderr
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    (dict(omega_range=(0.5, 1e300)), "omega"), (dict(grid=(100_000, 100_000)), "grid"),
+    (dict(M_range=(2.0, 1.0)), "M_range"), (dict(phi=0.7), "phi"),
+])
+def test_phase_diagram_bad_input_names_the_parameter(kwargs, name):
+    with pytest.raises(ValueError, match=rf"^{name}\b"):
+        granseg.phase_diagram(**kwargs)

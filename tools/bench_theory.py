@@ -77,7 +77,7 @@ def main(argv: list[str] | None = None) -> int:
     Mv, wv, pv, av = _points(args.n)
     orders = granseg.kernels.orders(3)
     print(f"{'order':>5} {'granseg [eval/s]':>18} {'baseline [eval/s]':>18} {'ratio':>8} {'agree':>9}")
-    previous = None
+    previous, t_prev = None, None
     for order in orders:
         run = lambda: granseg.thermal_diffusion_factor(M=Mv, omega=wv, phi=pv, alpha=av, order=order)  # noqa: E731
         run()  # compile / load cache
