@@ -1,8 +1,13 @@
-"""Scenes: validation messages name the key and the allowed range; sweeps and overrides."""
+"""Scenes: validation messages name the key and the allowed range; sweeps and overrides;
+the simulate CLI turns bad input and OS errors into one line and exit code 2."""
+import importlib
+import math
+
 import pytest
 
-from granseg.dsmc import builtin_names, load_scene
-from granseg.dsmc.scene import parse_value
+import granseg
+from granseg.dsmc import builtin_names, campaign, cli, load_scene, run_campaign
+from granseg.dsmc.scene import LIMITS, parse_value
 
 
 def base(**system):
@@ -12,7 +17,8 @@ def base(**system):
 @pytest.mark.parametrize("key, value, allowed", [
     ("alpha", 0.0, r"\(0, 1\]"), ("alpha", 1.2, r"\(0, 1\]"), ("alpha0", -0.1, r"\(0, 1\]"),
     ("phi", 0.64, r"\[0, 0.64\)"), ("phi", -0.1, r"\[0, 0.64\)"),
-    ("M", 0.0, "> 0"), ("omega", -1.0, "> 0"), ("d", 4, "2 or 3"),
+    ("M", 0.0, r"a finite number in \[1e-06, 1e\+06\]"),
+    ("omega", -1.0, r"a finite number in \[0.001, 1000\]"), ("d", 4, "2 or 3"),
 ])
 def test_out_of_range_names_key_and_range(key, value, allowed):
     with pytest.raises(ValueError, match=rf"system\.{key} = .*allowed: {allowed}"):
@@ -58,3 +64,114 @@ def test_overrides_and_values():
         load_scene("mu2", {"system.foo": 1})
     with pytest.raises(ValueError, match="no scene file"):
         load_scene("no_such_scene")
+
+
+# -- finite numbers only ---------------------------------------------------------------------------
+@pytest.mark.parametrize("key, value", [
+    ("system.M", math.inf), ("system.M", math.nan), ("system.omega", math.inf),
+    ("system.phi", math.nan), ("system.alpha", math.nan), ("system.alpha0", -math.inf),
+    ("budget.duration", math.inf), ("budget.equilibration", math.inf), ("budget.dt", math.nan),
+    ("budget.sample_every", math.inf), ("budget.checkpoint_every", math.inf),
+    ("observables.msd_segment", math.inf), ("observables.msd_fit_from", math.nan),
+])
+def test_non_finite_values_name_the_key(key, value):
+    """inf and nan are valid TOML; a scene rejects them by key (not OverflowError/brentq)."""
+    with pytest.raises(ValueError, match=rf"{key.replace('.', '[.]')} = (inf|-inf|nan) is "
+                                         r"invalid; allowed: "):
+        load_scene(base(), {key: value})
+
+
+def test_set_inf_from_the_command_line_syntax_is_rejected():
+    assert parse_value("inf") == math.inf
+    with pytest.raises(ValueError, match=r"budget\.duration = inf .*finite"):
+        load_scene("mu2", {"budget.duration": parse_value("inf")})
+    with pytest.raises(ValueError, match=r"system\.M = inf .*finite number in \[1e-06, 1e\+06\]"):
+        load_scene("mu2", {"system.M": parse_value("inf")})
+    with pytest.raises(ValueError, match=r"system\.M = .*finite"):  # an int beyond float
+        load_scene(base(M=10 ** 400))
+
+
+# -- upper limits ----------------------------------------------------------------------------------
+@pytest.mark.parametrize("key, value, allowed", [
+    ("system.M", 1e7, r"\[1e-06, 1e\+06\]"), ("system.M", 1e-7, r"\[1e-06, 1e\+06\]"),
+    ("system.omega", 1e4, r"\[0.001, 1000\]"), ("system.omega", 1e-4, r"\[0.001, 1000\]"),
+    ("budget.particles", 10 ** 11, r"<= 5e\+07 per species \(each takes 32 B of state"),
+    ("budget.intruders", 60_000_000, r"<= 5e\+07 per species \(each takes 64 B of state"),
+    ("budget.duration", 3.6e8, r"\(budget.equilibration \+ budget.duration\) / budget.dt "
+                               r"<= 1e\+10 steps"),  # 1e5 hours
+    ("budget.duration", 1e7, r"/ budget.sample_every <= 1e\+07 samples"),
+])
+def test_upper_limits_name_the_key_and_range(key, value, allowed):
+    extra = {"budget.dt": 0.05} if "samples" in allowed else {}  # 2e8 steps: the samples limit
+    with pytest.raises(ValueError, match=rf"{key.replace('.', '[.]')} = .*allowed: .*{allowed}"):
+        load_scene(base(), {key: value, **extra})
+
+
+def test_limits_admit_the_paper_budget_and_the_window_edges():
+    """The limits leave room for the paper's 2e6 particles; the M and omega window is the one
+    in which the theory solver returns finite coefficients (both Sonine orders)."""
+    load_scene(base(), {"budget.particles": 2_000_000, "budget.intruders": 2_000_000,
+                        "budget.duration": 1000.0})
+    for M in (LIMITS["M_min"], LIMITS["M_max"]):
+        for om in (LIMITS["omega_min"], LIMITS["omega_max"]):
+            load_scene(base(M=M, omega=om, alpha=0.5))
+            for order in (1, 2):
+                c = granseg.coefficients(d=3, M=M, omega=om, phi=0.2, alpha=0.5, order=order)
+                assert math.isfinite(float(c.D0_star)), (M, om, order)
+
+
+# -- workers ---------------------------------------------------------------------------------------
+@pytest.mark.parametrize("workers", [0, -2, True, 1.5])
+def test_bad_workers_are_rejected_by_name(workers):
+    with pytest.raises(ValueError, match=r"--workers = .* allowed: an integer >= 1"):
+        run_campaign("mu2", workers=workers)
+
+
+# -- the CLI: one line, exit code 2 ----------------------------------------------------------------
+def _one_line_exit_2(argv, capsys):
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and err.startswith("granseg simulate: error: "), err
+    assert "Traceback" not in err
+    return err
+
+
+@pytest.mark.parametrize("setting, key", [
+    ("budget.duration=inf", "budget.duration"), ("system.M=inf", "system.M"),
+    ("system.M=nan", "system.M"), ("budget.particles=100000000000", "budget.particles"),
+])
+def test_cli_non_finite_and_oversized_values(setting, key, tmp_path, capsys):
+    err = _one_line_exit_2(["simulate", "mu2", "--set", setting, "--out", str(tmp_path)], capsys)
+    assert key in err and "allowed" in err
+
+
+@pytest.mark.parametrize("workers", ["0", "-1"])
+def test_cli_workers_below_one(workers, tmp_path, capsys):
+    err = _one_line_exit_2(["simulate", "mu2", "--workers", workers, "--out", str(tmp_path)],
+                           capsys)
+    assert "--workers" in err
+
+
+def test_cli_out_is_an_existing_file(tmp_path, capsys):
+    f = tmp_path / "file"
+    f.write_text("")
+    for out in (f, f / "sub"):  # FileExistsError, NotADirectoryError
+        err = _one_line_exit_2(["simulate", "mu2", "--out", str(out)], capsys)
+        assert "--out" in err and str(out) in err
+
+
+def test_cli_unreachable_scheduler(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(campaign, "SCHEDULER_CONNECT_TIMEOUT", 1.0)
+    err = _one_line_exit_2(["simulate", "mu2", "--scheduler", "tcp://127.0.0.1:1",
+                            "--out", str(tmp_path)], capsys)
+    assert "tcp://127.0.0.1:1" in err
+
+
+def test_cli_memory_error(tmp_path, capsys, monkeypatch):
+    def oom(*args, **kwargs):
+        raise MemoryError()
+
+    monkeypatch.setattr(importlib.import_module("granseg.dsmc.simulate"), "simulate", oom)
+    err = _one_line_exit_2(["simulate", "mu2", "--set", "sweep.M=[2.0]", "--set",
+                            "sweep.alpha=[0.9]", "--out", str(tmp_path)], capsys)
+    assert "out of memory" in err and "budget.particles" in err

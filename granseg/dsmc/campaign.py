@@ -16,6 +16,18 @@ from typing import Any, Iterable, Mapping, Sequence
 from .scene import Scene, load_scene
 from .simulate import Result, simulate
 
+#: Seconds to wait for a Dask scheduler before giving up with an OSError.
+SCHEDULER_CONNECT_TIMEOUT = 5.0
+
+
+def check_workers(workers: Any) -> None:
+    """ValueError unless workers is None (automatic) or an integer >= 1."""
+    if workers is None:
+        return
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"--workers = {workers!r} is invalid; allowed: an integer >= 1 "
+                         "(or omit it for min(points, cpu count))")
+
 
 def expand(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]",
            overrides: Mapping[str, Any] | None = None) -> list[Scene]:
@@ -39,8 +51,10 @@ def run_campaign(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]
     """Run every point of `scenes`; results in point order.
 
     scheduler: a Dask scheduler address (``tcp://...``) or a distributed.Client; None runs
-    on local processes (``workers`` of them, default min(points, cpu count)).
+    on local processes (``workers`` of them, an integer >= 1; default min(points, cpu
+    count)). An unreachable scheduler raises OSError after SCHEDULER_CONNECT_TIMEOUT seconds.
     """
+    check_workers(workers)
     points = expand(scenes, overrides)
     payloads = [p.to_dict() for p in points]
     out_s = None if out is None else str(out)
@@ -71,7 +85,8 @@ def _run_dask(payloads: list[dict[str, Any]], scheduler: Any, out: str | None,
               resume: bool) -> list[Result]:
     from distributed import Client
 
-    client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
+    client = scheduler if isinstance(scheduler, Client) else \
+        Client(scheduler, timeout=SCHEDULER_CONNECT_TIMEOUT)
     try:
         futs = client.map(_run_point, payloads, out=out, resume=resume, pure=False)
         return client.gather(futs)

@@ -5,7 +5,8 @@
 
 Prints gamma and D0* with their standard errors (a table for a sweep), writes
 result.json, timeseries.csv and checkpoint.npz per point under --out (default
-./granseg-runs). Bad input: one line on stderr, exit code 2.
+./granseg-runs). Bad input, and OS errors (an --out that is a file, an unreachable
+--scheduler, out of memory): one line on stderr, exit code 2.
 """
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ import argparse
 import json
 import math
 import sys
+from pathlib import Path
 from typing import Any, Sequence
 
 from .scene import parse_value
@@ -32,8 +34,10 @@ def add_parser(subparsers: "argparse._SubParsersAction") -> argparse.ArgumentPar
     p.add_argument("--out", default="granseg-runs", help="output directory (default ./granseg-runs)")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoints in --out")
     p.add_argument("--scheduler", default=None,
-                   help="Dask scheduler address (tcp://host:port) for sweeps")
-    p.add_argument("--workers", type=int, default=None, help="local worker processes for sweeps")
+                   help="Dask scheduler address (tcp://host:port) for sweeps (an unreachable "
+                        "one is an error after a few seconds)")
+    p.add_argument("--workers", type=int, default=None,
+                   help="local worker processes for sweeps (>= 1)")
     p.set_defaults(func=run)
     return p
 
@@ -56,22 +60,36 @@ def _fmt(x: float | None, e: float | None) -> str:
     return f"{x:.5g} ± {e:.2g}"
 
 
+def _one_line(exc: BaseException) -> str:
+    if isinstance(exc, MemoryError):
+        return ("out of memory (MemoryError); reduce budget.particles / budget.intruders or "
+                "the number of samples")
+    text = " ".join(str(exc).split())
+    return text or type(exc).__name__
+
+
 def run(args: argparse.Namespace) -> int:
-    """Execute ``simulate``; returns the exit code (2 on bad input)."""
-    from .campaign import expand, run_campaign
+    """Execute ``simulate``; returns the exit code (2 on bad input or an OS error)."""
+    from .campaign import check_workers, expand, run_campaign
     from .simulate import simulate
 
     try:
+        check_workers(args.workers)
         overrides = _overrides(args.overrides)
         points = expand(args.scene, overrides)
+        try:  # fail early, and by name, on an unusable --out
+            Path(args.out).mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise OSError(f"--out {args.out!r} is not a usable directory: "
+                          f"{exc.strerror or exc}") from None
         if len(points) == 1:
             results = [simulate(points[0], out=args.out, resume=args.resume,
                                 progress=True)]
         else:
             results = run_campaign(points, scheduler=args.scheduler, workers=args.workers,
                                    out=args.out, resume=args.resume)
-    except ValueError as exc:
-        print(f"granseg simulate: error: {exc}", file=sys.stderr)
+    except (ValueError, OSError, MemoryError) as exc:
+        print(f"granseg simulate: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     summaries = [r.summary() for r in results]
     if args.json:

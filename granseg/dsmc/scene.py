@@ -9,13 +9,16 @@ A scene is a TOML file (or an equivalent dict) with the sections
     [sweep]        optional: lists of values for keys of [system] (cartesian product)
 
 plus the top-level ``name`` and ``description``. Unknown keys and out-of-range values raise
-ValueError naming the key and the allowed range. Times are in units of 1/nu with
+ValueError naming the key and the allowed range. Every number must be finite (TOML accepts
+``inf`` and ``nan``; a scene does not), and sizes have upper limits (:data:`LIMITS`) so that a
+typo cannot ask for 1e11 particles or 1e5 hours of run time. Times are in units of 1/nu with
 nu = n sigma^(d-1) sqrt(2 T/m) at the thermostat's target temperature (see docs/DSMC.md).
 """
 from __future__ import annotations
 
 import copy
 import itertools
+import math
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
@@ -41,6 +44,22 @@ DEFAULTS: dict[str, dict[str, Any]] = {
 TOP_LEVEL = {"name", "description", "sweep"} | set(DEFAULTS)
 SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
 
+#: Upper limits of the run size and the parameter window (see :func:`_validate_point`).
+LIMITS: dict[str, float] = {
+    # per species; state rows are float64: a gas particle holds d + 1 numbers (32 B for d = 3),
+    # an intruder 2 d + 2 (64 B), so 5e7 of each is ~1.6 GB + 3.2 GB before temporaries
+    "particles": 5e7,
+    # (equilibration + duration) / dt: the kernel's step count
+    "steps": 1e10,
+    # (equilibration + duration) / sample_every: samples kept in memory and in timeseries.csv
+    "samples": 1e7,
+    # the window in which the theory solver (granseg.coefficients) and the DSMC's Gaussian
+    # closures (closures.gamma_gaussian) are checked to return finite values
+    "M_min": 1e-6, "M_max": 1e6, "omega_min": 1e-3, "omega_max": 1e3,
+}
+#: Bytes of state per particle (float64 rows of simulate.initial_state), for the messages.
+STATE_BYTES = {"particles": lambda d: 8 * (d + 1), "intruders": lambda d: 8 * (2 * d + 2)}
+
 
 def _check(cond: bool, key: str, allowed: str, value: Any) -> None:
     if not cond:
@@ -53,12 +72,15 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
     _check(sy["d"] in (2, 3) and not isinstance(sy["d"], bool), "system.d", "2 or 3", sy["d"])
     d = sy["d"]
     for k in ("M", "omega"):
-        _check(_is_num(sy[k]) and sy[k] > 0, f"system.{k}", "> 0", sy[k])
+        lo, hi = LIMITS[f"{k}_min"], LIMITS[f"{k}_max"]
+        _check(_is_finite(sy[k]) and lo <= sy[k] <= hi, f"system.{k}",
+               f"a finite number in [{lo:g}, {hi:g}] (the range the theory solver handles)",
+               sy[k])
     pm = PHI_MAX[d]
-    _check(_is_num(sy["phi"]) and 0 <= sy["phi"] < pm, "system.phi",
+    _check(_is_finite(sy["phi"]) and 0 <= sy["phi"] < pm, "system.phi",
            f"[0, {pm}) for d = {d}", sy["phi"])
     for k in ("alpha", "alpha0"):
-        _check(_is_num(sy[k]) and 0 < sy[k] <= 1, f"system.{k}", "(0, 1]", sy[k])
+        _check(_is_finite(sy[k]) and 0 < sy[k] <= 1, f"system.{k}", "(0, 1]", sy[k])
     for k in ("thermostat", "dense"):
         _check(isinstance(s["effects"][k], bool), f"effects.{k}", "true or false", s["effects"][k])
     for k in ("gamma", "D0", "cooling_rate", "a2"):
@@ -71,23 +93,38 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
     needs_intruders = ob["gamma"] or ob["D0"]
     _check(b["intruders"] >= (1 if needs_intruders else 0), "budget.intruders",
            ">= 1 when gamma or D0 is observed, else >= 0", b["intruders"])
+    nmax = LIMITS["particles"]
+    for k in ("particles", "intruders"):
+        per = STATE_BYTES[k](d)
+        _check(b[k] <= nmax, f"budget.{k}",
+               f"<= {nmax:.0e} per species (each takes {per} B of state for d = {d}, "
+               f"{nmax * per / 1e9:.1f} GB at the limit)", b[k])
     _check(b["seed"] >= 0, "budget.seed", ">= 0", b["seed"])
     _check(b["batches"] >= 2, "budget.batches", ">= 2", b["batches"])
     _check(ob["subensembles"] >= 2, "observables.subensembles", ">= 2", ob["subensembles"])
     for k in ("dt", "sample_every", "checkpoint_every"):
-        _check(_is_num(b[k]) and b[k] > 0, f"budget.{k}", "> 0", b[k])
+        _check(_is_finite(b[k]) and b[k] > 0, f"budget.{k}", "a finite number > 0", b[k])
     _check(b["dt"] <= 0.05, "budget.dt", "(0, 0.05] (units of 1/nu)", b["dt"])
     _check(b["sample_every"] >= b["dt"], "budget.sample_every", ">= budget.dt", b["sample_every"])
     for k in ("equilibration", "duration"):
-        _check(_is_num(b[k]) and b[k] >= 0, f"budget.{k}", ">= 0", b[k])
+        _check(_is_finite(b[k]) and b[k] >= 0, f"budget.{k}", "a finite number >= 0", b[k])
     _check(b["duration"] >= b["sample_every"], "budget.duration", ">= budget.sample_every",
            b["duration"])
+    run = b["equilibration"] + b["duration"]
+    smax, nsmax = LIMITS["steps"], LIMITS["samples"]
+    _check(run / b["dt"] <= smax, "budget.duration",
+           f"(budget.equilibration + budget.duration) / budget.dt <= {smax:.0e} steps "
+           f"(here {run / b['dt']:.3g})", b["duration"])
+    _check(run / b["sample_every"] <= nsmax, "budget.duration",
+           f"(budget.equilibration + budget.duration) / budget.sample_every <= {nsmax:.0e} "
+           f"samples (here {run / b['sample_every']:.3g})", b["duration"])
+    seg, fit = ob["msd_segment"], ob["msd_fit_from"]
+    _check(_is_finite(seg) and seg > 0, "observables.msd_segment", "a finite number > 0", seg)
+    _check(_is_finite(fit) and fit >= 0, "observables.msd_fit_from", "a finite number >= 0", fit)
     if ob["D0"]:
-        seg, fit = ob["msd_segment"], ob["msd_fit_from"]
-        _check(_is_num(seg) and seg >= 2 * b["sample_every"], "observables.msd_segment",
+        _check(seg >= 2 * b["sample_every"], "observables.msd_segment",
                ">= 2 * budget.sample_every", seg)
-        _check(_is_num(fit) and 0 <= fit < seg, "observables.msd_fit_from",
-               "[0, observables.msd_segment)", fit)
+        _check(fit < seg, "observables.msd_fit_from", "[0, observables.msd_segment)", fit)
         _check(seg <= b["duration"], "observables.msd_segment", "<= budget.duration", seg)
         _check(ob["subensembles"] <= b["intruders"], "observables.subensembles",
                "<= budget.intruders", ob["subensembles"])
@@ -95,6 +132,16 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
 
 def _is_num(x: Any) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _is_finite(x: Any) -> bool:
+    """A real number (not a bool) that is neither inf nor nan (nor an int beyond float)."""
+    if not _is_num(x):
+        return False
+    try:
+        return math.isfinite(x)
+    except OverflowError:  # an int too large for a float
+        return False
 
 
 @dataclass(frozen=True)
@@ -186,7 +233,7 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
         sweep[k] = list(v)
     sy = spec["system"]
     for k in ("M", "omega", "phi", "alpha", "alpha0"):
-        if _is_num(sy[k]):
+        if _is_finite(sy[k]):
             sy[k] = float(sy[k])
     for values in itertools.product(*sweep.values()):  # every point of the sweep
         trial = copy.deepcopy(spec)
