@@ -58,12 +58,20 @@ def test_fign2_heavier_species_hotter_and_nonequipartition_grows_with_dissipatio
 def test_fig3_dgamma_matters_little_only_at_moderate_size_ratios(dias):
     """Paper: 'the latter assumption [d gamma/d phi = 0] has no significant effect on the first
     Sonine prediction since both results (dotted and dashed lines) practically coincide in the
-    range of diameter ratios studied.' True within 5 % for omega <= 1.8 only; the curves part by
-    ~19 % in M at omega = 3 and ~24 % at omega = 5 (docs/FINDINGS.md, F1)."""
+    range of diameter ratios studied.' (The paper gives no number.)
+
+    Computed: true within 5 % for omega <= 1.8 only; the curves part by ~19 % in M at omega = 3
+    and ~24 % at omega = 5 (docs/FINDINGS.md, F1).
+
+    REGRESSION GUARDS of our own computed values, not thresholds from the paper or any outside
+    source: the computed relative differences are +4.3 % at omega = 1.8 (guard < 5 %), +18.9 %
+    at omega = 3 (guard > 15 %) and +23.8 % at omega = 5 (guard > 20 %); docs/FINDINGS.md F1
+    records them (table: +19 %, +24 %)."""
     d = dias["fig3"]
     rel = {w: lowest(d[S1_NODG], w) / lowest(d[S1], w) - 1 for w in (0.8, 1.2, 1.5, 1.8, 3.0, 5.0)}
-    assert all(abs(rel[w]) < 0.05 for w in (0.8, 1.2, 1.5, 1.8))
-    assert rel[3.0] > 0.15 and rel[5.0] > 0.20
+    # regression guards of the computed values (FINDINGS F1), not the paper's claim:
+    assert all(abs(rel[w]) < 0.05 for w in (0.8, 1.2, 1.5, 1.8))  # computed max 4.3 % (omega 1.8)
+    assert rel[3.0] > 0.15 and rel[5.0] > 0.20  # computed 18.9 % and 23.8 %
 
 
 @needs_order2
@@ -104,11 +112,17 @@ def test_fig4_sonine_curves_closer_than_in_fig3(dias):
 
 # -- fig5 -------------------------------------------------------------------------------------------
 def test_fig5_curves_collapse(dias):
-    """'the three curves collapse in a common curve' (|g*| -> inf, phi = 0.2, alpha = 0.9): within 1 %
-    for omega <= 3.5 and within 1.5 % over the whole window (1.23 % at omega = 5; FINDINGS.md, F3)."""
+    """Paper: 'the three curves collapse in a common curve' (|g*| -> inf, phi = 0.2, alpha = 0.9;
+    no tolerance given).
+
+    REGRESSION GUARDS of our own computed spread (max - min)/min of the boundary M, not
+    thresholds from the paper or any outside source: computed 0.99 % at omega = 3.5 (guard < 1 %
+    for omega <= 3.5) and 1.23 % at omega = 5 (guard < 1.5 % over the whole window); recorded in
+    docs/FINDINGS.md F3."""
     d = dias["fig5"]
     inner, _ = phase.boundary_spread(d, np.linspace(0.5, 3.5, 13))
     whole, _ = phase.boundary_spread(d, np.linspace(0.5, 5.0, 19))
+    # regression guards of the computed 0.99 % and 1.23 % (FINDINGS F3), not the paper's claim:
     assert inner < 0.01 and whole < 0.015
     assert len(d) == (3 if HAS_ORDER2 else 2)
 
@@ -172,10 +186,16 @@ def test_mu_first_sonine_underestimates_d0_of_light_intruders(M):
 
 @needs_order2
 def test_mu_heavy_intruder_sonine_orders_indistinguishable():
-    """'when the intruder is heavier than gas particles the first and second Sonine approximations are
-    practically indistinguishable in the complete range of values of alpha explored'."""
+    """Paper: 'when the intruder is heavier than gas particles the first and second Sonine
+    approximations are practically indistinguishable in the complete range of values of alpha
+    explored' (no tolerance given).
+
+    REGRESSION GUARD of our own computed value, not a threshold from the paper or any outside
+    source: max |ratio[1]/ratio[2] - 1| over alpha in [0.5, 1] at M = 2 is computed as 1.6 %
+    (at alpha = 0.5: 1.4659 vs 1.4423); guard < 2.5 %. Recorded in docs/FINDINGS.md F2."""
     alpha = np.linspace(0.5, 1.0, 11)
     r1, r2 = diffusion.d0_ratio(2.0, alpha, 1), diffusion.d0_ratio(2.0, alpha, 2)
+    # regression guard of the computed 1.6 % (FINDINGS F2), not the paper's claim:
     assert np.max(np.abs(r1 / r2 - 1)) < 0.025
 
 
