@@ -50,7 +50,8 @@ class TransportCoefficients:
         return {f: np.asarray(getattr(self, f)).tolist() for f in COEFFICIENT_FIELDS}
 
 
-def _check_closure(p: Parameters) -> None:
+def check_closure(p: Parameters) -> None:
+    """Refuse phi > 0 where the dimension's closure lacks mu0 (D* needs d(mu0/T)/d phi)."""
     mod = kernels.module(p.d)
     if not mod.HAS_MU0 and np.any(p.phi > 0):
         raise ValueError(f"phi > 0 is not available for d = {p.d}: no chemical-potential closure "
@@ -71,7 +72,7 @@ def evaluate(d, M, omega, phi, alpha, alpha0=None, gstar=0.0, order=1, dgamma=Tr
     """Validated, finite-checked run of the generated chain (shared by the public API)."""
     p = prepare(d, M, omega, phi, alpha, alpha0, gstar)
     order = check_order(order, kernels.orders(p.d))
-    _check_closure(p)
+    check_closure(p)
     values = kernels.evaluate(p, order, dgamma=dgamma, equipartition=equipartition)
     _finite(values, COEFFICIENT_FIELDS + ("Lambda",), p)
     return p, values

@@ -23,6 +23,7 @@ from scipy import ndimage
 from scipy.optimize import brentq
 
 from . import kernels
+from .coefficients import check_closure
 from .parameters import Parameters, check_order, prepare
 
 #: Region names by the sign of Lambda.
@@ -248,9 +249,7 @@ def phase_diagram(d: int = 3, phi: float = 0.1, alpha: float = 0.8, alpha0: floa
     M = np.geomspace(m_lo, m_hi, n_m) if log_M else np.linspace(m_lo, m_hi, n_m)
     p = prepare(d, M[None, :], omega[:, None], phi, alpha, alpha0, gstar)
     order = check_order(order, kernels.orders(p.d))
-    if not kernels.module(p.d).HAS_MU0 and phi > 0:
-        raise ValueError(f"phi > 0 is not available for d = {p.d}: no chemical-potential closure "
-                         f"(7.4) for this dimension; allowed phi = 0")
+    check_closure(p)
     lam = _grid_Lambda(p, order=order, dgamma=dgamma, equipartition=equipartition)
     sign = np.nan_to_num(np.sign(lam), nan=0.0).astype(np.int8)
 
