@@ -2,7 +2,7 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: de73f4b9a9ff325e6e7fb8482ac8d3a8e178cd5389da9599bbd9273557bd9194
+# sources-sha256: 1d0c0bb076bedd759be94ac07376088ebc606a03ebc56ef09d9de7bd6b675d16
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0)).
 
@@ -120,6 +120,13 @@ def state(M, omega, phi, alpha, alpha0, gamma, chi, dchi, chi0):
 def thermal_diffusion_factor(p_star, beta, D0_star, D_star, DT_star, gstar):
     """Lambda. (4)"""
     lam = (DT_star*beta - (D0_star + D_star)*(gstar + p_star))/(D0_star*beta)
+    return lam
+
+
+@njit(cache=True)
+def strong_gravity_limit(beta, D0_star, D_star):
+    """lim Lambda/|g*| for g* -> -inf. (4), (7)"""
+    lam = (D0_star + D_star)/(D0_star*beta)
     return lam
 
 
@@ -266,40 +273,39 @@ def evaluate(M, omega, phi, alpha, alpha0, gstar, order, use_dgamma, equipartiti
         chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
         if equipartition:
             gamma, iterations = 1.0, 0
-            dgamma = 0.0
+            dgamma_dphi_ = 0.0
         else:
             gamma, iterations = solve_gamma(M[i], omega[i], alpha[i], alpha0[i], chi, chi0)
-            dgamma = dgamma_dphi(M[i], omega[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0, dchi0)
-        dg = dgamma if use_dgamma else 0.0
+            dgamma_dphi_ = dgamma_dphi(M[i], omega[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0, dchi0)
+        dg = dgamma_dphi_ if use_dgamma else 0.0
         p_star, beta, zeta_star, zeta0_star, nu_D_star = state(
             M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0
         )
         if order == 1:
-            D0, DT, Dm = transport_sonine1(
+            D0_star, DT_star, D_star = transport_sonine1(
                 M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
             )
         elif order == 2:
-            D0, DT, Dm = transport_sonine2(
+            D0_star, DT_star, D_star = transport_sonine2(
                 M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
             )
         else:
-            D0, DT, Dm = math.nan, math.nan, math.nan
+            D0_star, DT_star, D_star = math.nan, math.nan, math.nan
         if math.isinf(gstar[i]):
-            lam = (D0 + Dm) / (beta * D0)
+            Lambda = strong_gravity_limit(beta, D0_star, D_star)
         else:
-            lam = thermal_diffusion_factor(p_star, beta, D0, Dm, DT, gstar[i])
-        row = out[i]
-        row[0] = gamma
-        row[1] = dgamma
-        row[2] = chi
-        row[3] = chi0
-        row[4] = p_star
-        row[5] = beta
-        row[6] = zeta_star
-        row[7] = zeta0_star
-        row[8] = nu_D_star
-        row[9] = D0
-        row[10] = Dm
-        row[11] = DT
-        row[12] = lam
-        row[13] = iterations
+            Lambda = thermal_diffusion_factor(p_star, beta, D0_star, D_star, DT_star, gstar[i])
+        out[i, 0] = gamma
+        out[i, 1] = dgamma_dphi_
+        out[i, 2] = chi
+        out[i, 3] = chi0
+        out[i, 4] = p_star
+        out[i, 5] = beta
+        out[i, 6] = zeta_star
+        out[i, 7] = zeta0_star
+        out[i, 8] = nu_D_star
+        out[i, 9] = D0_star
+        out[i, 10] = D_star
+        out[i, 11] = DT_star
+        out[i, 12] = Lambda
+        out[i, 13] = iterations

@@ -21,10 +21,6 @@ def module(d: int) -> ModuleType:
     return importlib.import_module(f"granseg._generated.kernels_d{d}")
 
 
-def fields(d: int) -> tuple[str, ...]:
-    return module(d).FIELDS
-
-
 def orders(d: int) -> tuple[int, ...]:
     return module(d).ORDERS
 

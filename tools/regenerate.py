@@ -122,9 +122,10 @@ def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
             "zeta_star": cooling_rates.zeta_star(d), "zeta0_star": cooling_rates.zeta0_star(d),
             "nu_D_star": first_sonine.nu_D_star(d),
         }, "(p*, beta, zeta*, zeta0*, nu_D*). (n1), (2.2), (n5), (n6), (n4)"),
-        emit("thermal_diffusion_factor", list(tdf.thermal_diffusion_factor().free_symbols
-                                              and [tdf.p, tdf.b, tdf.D0, tdf.D, tdf.DT, tdf.g]),
+        emit("thermal_diffusion_factor", [tdf.p, tdf.b, tdf.D0, tdf.D, tdf.DT, tdf.g],
              {"lam": tdf.thermal_diffusion_factor()}, "Lambda. (4)"),
+        emit("strong_gravity_limit", [tdf.b, tdf.D0, tdf.D],
+             {"lam": tdf.strong_gravity_limit()}, "lim Lambda/|g*| for g* -> -inf. (4), (7)"),
     ]
     orders = []
     for order, module_name in SONINE_ORDERS.items():
