@@ -2,6 +2,6 @@
 
 Read in this order: symbols -> closures -> cooling_rates -> temperature_ratio ->
 first_sonine -> (collision_integrals -> second_sonine) -> thermal_diffusion_factor.
-``tools/regenerate.py`` turns the expressions into ``generated/``; ``limits`` holds the
-symbolic checks run in CI. Nothing in the ``granseg`` package imports this at run time.
+``tools/regenerate.py`` turns the expressions into ``generated/``; the symbolic checks
+run in CI live in tests/ (test_limits.py, test_second_sonine_limits.py, ...). Nothing in the ``granseg`` package imports this at run time.
 """

@@ -32,8 +32,6 @@ class Closure:
     chi0: sp.Expr
     #: mu0/T minus its ideal part ln(n0 lambda0^d); None where the closure lacks it.
     mu0_excess: sp.Expr | None
-    #: Upper end (exclusive) of the admissible solid fraction.
-    phi_max: float
 
     @property
     def dchi(self) -> sp.Expr:
@@ -67,8 +65,6 @@ HARD_SPHERES = Closure(
         + 3 * omega**2 * (_L + phi * (2 - phi) / (1 - phi) ** 2)
         - omega**3 * (2 * _L + phi * (1 - 6 * phi + 3 * phi**2) / (1 - phi) ** 3)
     ),
-    # Random close packing of spheres; the paper goes up to phi = 0.5.
-    phi_max=0.64,
 )
 
 HARD_DISKS = Closure(
@@ -76,8 +72,6 @@ HARD_DISKS = Closure(
     chi=(1 - sp.Rational(7, 16) * phi) / (1 - phi) ** 2,
     chi0=1 / (1 - phi) + sp.Rational(9, 8) * omega / (1 + omega) * phi / (1 - phi) ** 2,
     mu0_excess=None,
-    # Random close packing of disks.
-    phi_max=0.82,
 )
 
 #: The closure used for each dimension.

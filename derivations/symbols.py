@@ -41,8 +41,12 @@ chi0 = sp.Symbol("chi0", positive=True)
 dchi0 = sp.Symbol("dchi0", real=True)
 dmu0 = sp.Symbol("dmu0", real=True)
 
-#: Arguments of every generated transport kernel, in order.
-STATE = (M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, chi0, dchi0, dmu0)
+#: The physical parameters in the one order every argument list uses: the generated
+#: ``evaluate`` driver, its calls of the kernels, and the package side
+#: (``granseg.parameters.PARAMETERS`` is the run-time twin of these names; a test checks).
+PARAMETERS = (M, omega, phi, alpha, alpha0, gstar)
+#: Arguments of every generated transport kernel, in order: the point, then the state.
+STATE = PARAMETERS[:5] + (gamma, dgamma, chi, dchi, chi0, dchi0, dmu0)
 
 
 def mass_fractions(mass_ratio: sp.Expr = M) -> tuple[sp.Expr, sp.Expr]:

@@ -5,11 +5,11 @@ gamma zeta0* = M zeta*                                                          
 We write it as the residual F(gamma) = gamma zeta0*(gamma) - M zeta* = 0. For gamma
 above gamma_min = M(1+alpha0)/(1+2M-alpha0) (where the bracket of (n6) vanishes) F is
 increasing and convex, so it has exactly one admissible root: the runtime solver
-(granseg.temperature_ratio) brackets it and runs a monotone Newton iteration from the
+(``solve_gamma`` of the generated modules, tools/templates/dimension_module.py.j2) brackets it and runs a monotone Newton iteration from the
 right, using the residual and its gamma-derivative emitted from here.
 
 d gamma/d phi follows by implicit differentiation of F(gamma(phi), chi(phi), chi0(phi)) = 0
-(n7); SymPy derives it here and ``limits`` checks it against the printed (n7).
+(n7); SymPy derives it here and tests/test_limits.py checks it against the printed (n7).
 """
 from __future__ import annotations
 

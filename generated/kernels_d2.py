@@ -2,13 +2,14 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 1d0c0bb076bedd759be94ac07376088ebc606a03ebc56ef09d9de7bd6b675d16
+# sources-sha256: 7f9cf78d82a602b3e3a78d6489e2a47842be82918cdef2d97555a004b0d60314
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0)).
 
 Every function is a numba ``@njit(cache=True)`` scalar kernel except ``evaluate``,
 which loops over flat parameter arrays and runs the whole chain
 closures -> gamma (n4.1) -> d gamma/d phi (n7) -> transport (order 1, 2) -> Lambda (4).
+The package reaches this module only through granseg.chain.
 """
 import math
 
@@ -94,8 +95,8 @@ def dgamma_dphi(M, omega, alpha, alpha0, gamma, chi, dchi, chi0, dchi0):
     t10 = 2*t9
     t11 = gamma*t0*t10*t4*t7*t8
     t12 = chi0*t0*t4*t6*t7*t8
-    dg = (((1.0/2.0))*math.sqrt(2)*M*dchi*t0*(1 - alpha**2) - dchi0*t11*t6)/(chi0*t11*(-t5 + ((1.0/2.0))*t1*t2*t3/gamma**2) + gamma*t12/t9 + t10*t12)
-    return dg
+    dgamma_dphi_ = (((1.0/2.0))*math.sqrt(2)*M*dchi*t0*(1 - alpha**2) - dchi0*t11*t6)/(chi0*t11*(-t5 + ((1.0/2.0))*t1*t2*t3/gamma**2) + gamma*t12/t9 + t10*t12)
+    return dgamma_dphi_
 
 
 @njit(cache=True)
@@ -119,15 +120,15 @@ def state(M, omega, phi, alpha, alpha0, gamma, chi, dchi, chi0):
 @njit(cache=True)
 def thermal_diffusion_factor(p_star, beta, D0_star, D_star, DT_star, gstar):
     """Lambda. (4)"""
-    lam = (DT_star*beta - (D0_star + D_star)*(gstar + p_star))/(D0_star*beta)
-    return lam
+    Lambda = (DT_star*beta - (D0_star + D_star)*(gstar + p_star))/(D0_star*beta)
+    return Lambda
 
 
 @njit(cache=True)
 def strong_gravity_limit(beta, D0_star, D_star):
     """lim Lambda/|g*| for g* -> -inf. (4), (7)"""
-    lam = (D0_star + D_star)/(D0_star*beta)
-    return lam
+    Lambda = (D0_star + D_star)/(D0_star*beta)
+    return Lambda
 
 
 @njit(cache=True)
@@ -140,10 +141,10 @@ def transport_sonine1(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, ch
     t4 = chi*phi
     t5 = 2*t4
     t6 = dchi*phi**2
-    D0 = gamma*t3
-    DT = t3*(((1.0/2.0))*M*chi0*phi*t0*(omega + 1)**2/t2 - M*(t4*(alpha + 1) + 1) + gamma)
-    Dm = t3*(-M*(alpha*t5 + alpha*t6 + t5 + t6 + 1) + dgamma*phi + dmu0*t0*t1/(2*M + 2))
-    return (D0, DT, Dm)
+    D0_star = gamma*t3
+    DT_star = t3*(((1.0/2.0))*M*chi0*phi*t0*(omega + 1)**2/t2 - M*(t4*(alpha + 1) + 1) + gamma)
+    D_star = t3*(-M*(alpha*t5 + alpha*t6 + t5 + t6 + 1) + dgamma*phi + dmu0*t0*t1/(2*M + 2))
+    return (D0_star, DT_star, D_star)
 
 
 @njit(cache=True)
@@ -219,10 +220,10 @@ def transport_sonine2(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, ch
     t67 = 2*chi
     t68 = alpha*phi*t30*t61*(dchi*phi + t67)
     t69 = dchi*phi**2
-    D0 = ((1.0/16.0))*math.sqrt(gamma)**3*t23*t43*t48*t50
-    DT = t48*(((1.0/16.0))*chi0*t0*t23*t24*t28*t31*t32*t49*t8*(((1.0/2.0))*M*t46*t56 - M*(t58*t60 + 1) + gamma + t47*t62*t66) - t65*(t10*t45*t51*t56*t57*(6*t25 + t27*(t55 - 4)) + t2 + ((3.0/16.0))*t62*t64))
-    Dm = t48*(((1.0/16.0))*chi0*t0*t23*t24*t28*t31*t32*t49*t8*(-M*(alpha*t69 + phi*t67 + t59*t60 + t69 + 1) + dgamma*phi + dmu0*t24*(M + gamma)/(2*M + 2) - (3.0/32.0)*t46*t66*t68) - t65*(dgamma*phi*t11 + dmu0*t24*t26*t57*(3*M**3*t25*t51 + t12*t55 - 4*t3*t4 + t3*(10*t10*t6 + t53*(11 - t52) + t6*(3*t15 - t54 + 4))) - (9.0/128.0)*t64*t68))
-    return (D0, DT, Dm)
+    D0_star = ((1.0/16.0))*math.sqrt(gamma)**3*t23*t43*t48*t50
+    DT_star = t48*(((1.0/16.0))*chi0*t0*t23*t24*t28*t31*t32*t49*t8*(((1.0/2.0))*M*t46*t56 - M*(t58*t60 + 1) + gamma + t47*t62*t66) - t65*(t10*t45*t51*t56*t57*(6*t25 + t27*(t55 - 4)) + t2 + ((3.0/16.0))*t62*t64))
+    D_star = t48*(((1.0/16.0))*chi0*t0*t23*t24*t28*t31*t32*t49*t8*(-M*(alpha*t69 + phi*t67 + t59*t60 + t69 + 1) + dgamma*phi + dmu0*t24*(M + gamma)/(2*M + 2) - (3.0/32.0)*t46*t66*t68) - t65*(dgamma*phi*t11 + dmu0*t24*t26*t57*(3*M**3*t25*t51 + t12*t55 - 4*t3*t4 + t3*(10*t10*t6 + t53*(11 - t52) + t6*(3*t15 - t54 + 4))) - (9.0/128.0)*t64*t68))
+    return (D0_star, DT_star, D_star)
 
 
 @njit(cache=True)
@@ -277,18 +278,12 @@ def evaluate(M, omega, phi, alpha, alpha0, gstar, order, use_dgamma, equipartiti
         else:
             gamma, iterations = solve_gamma(M[i], omega[i], alpha[i], alpha0[i], chi, chi0)
             dgamma_dphi_ = dgamma_dphi(M[i], omega[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0, dchi0)
-        dg = dgamma_dphi_ if use_dgamma else 0.0
-        p_star, beta, zeta_star, zeta0_star, nu_D_star = state(
-            M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0
-        )
+        dgamma = dgamma_dphi_ if use_dgamma else 0.0
+        p_star, beta, zeta_star, zeta0_star, nu_D_star = state(M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0)
         if order == 1:
-            D0_star, DT_star, D_star = transport_sonine1(
-                M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
-            )
+            D0_star, DT_star, D_star = transport_sonine1(M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dgamma, chi, dchi, chi0, dchi0, dmu0)
         elif order == 2:
-            D0_star, DT_star, D_star = transport_sonine2(
-                M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
-            )
+            D0_star, DT_star, D_star = transport_sonine2(M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dgamma, chi, dchi, chi0, dchi0, dmu0)
         else:
             D0_star, DT_star, D_star = math.nan, math.nan, math.nan
         if math.isinf(gstar[i]):

@@ -2,13 +2,14 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 1d0c0bb076bedd759be94ac07376088ebc606a03ebc56ef09d9de7bd6b675d16
+# sources-sha256: 7f9cf78d82a602b3e3a78d6489e2a47842be82918cdef2d97555a004b0d60314
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 3 (hard spheres: Carnahan-Starling (7.2), BMCSL (7.3), (7.4)).
 
 Every function is a numba ``@njit(cache=True)`` scalar kernel except ``evaluate``,
 which loops over flat parameter arrays and runs the whole chain
 closures -> gamma (n4.1) -> d gamma/d phi (n7) -> transport (order 1, 2) -> Lambda (4).
+The package reaches this module only through granseg.chain.
 """
 import math
 
@@ -108,8 +109,8 @@ def dgamma_dphi(M, omega, alpha, alpha0, gamma, chi, dchi, chi0, dchi0):
     t10 = ((8.0/3.0))*t9
     t11 = gamma*t0*t10*t4*t7*t8
     t12 = chi0*t0*t4*t6*t7*t8
-    dg = (((2.0/3.0))*math.sqrt(2)*M*dchi*t0*(1 - alpha**2) - dchi0*t11*t6)/(chi0*t11*(-t5 + ((1.0/2.0))*t1*t2*t3/gamma**2) + ((4.0/3.0))*gamma*t12/t9 + t10*t12)
-    return dg
+    dgamma_dphi_ = (((2.0/3.0))*math.sqrt(2)*M*dchi*t0*(1 - alpha**2) - dchi0*t11*t6)/(chi0*t11*(-t5 + ((1.0/2.0))*t1*t2*t3/gamma**2) + ((4.0/3.0))*gamma*t12/t9 + t10*t12)
+    return dgamma_dphi_
 
 
 @njit(cache=True)
@@ -133,15 +134,15 @@ def state(M, omega, phi, alpha, alpha0, gamma, chi, dchi, chi0):
 @njit(cache=True)
 def thermal_diffusion_factor(p_star, beta, D0_star, D_star, DT_star, gstar):
     """Lambda. (4)"""
-    lam = (DT_star*beta - (D0_star + D_star)*(gstar + p_star))/(D0_star*beta)
-    return lam
+    Lambda = (DT_star*beta - (D0_star + D_star)*(gstar + p_star))/(D0_star*beta)
+    return Lambda
 
 
 @njit(cache=True)
 def strong_gravity_limit(beta, D0_star, D_star):
     """lim Lambda/|g*| for g* -> -inf. (4), (7)"""
-    lam = (D0_star + D_star)/(D0_star*beta)
-    return lam
+    Lambda = (D0_star + D_star)/(D0_star*beta)
+    return Lambda
 
 
 @njit(cache=True)
@@ -154,10 +155,10 @@ def transport_sonine1(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, ch
     t4 = chi*phi
     t5 = 4*t4
     t6 = 2*dchi*phi**2
-    D0 = gamma*t3
-    DT = t3*(((1.0/2.0))*M*chi0*phi*t0*(omega + 1)**3/t2 - M*(2*t4*(alpha + 1) + 1) + gamma)
-    Dm = t3*(-M*(alpha*t5 + alpha*t6 + t5 + t6 + 1) + dgamma*phi + dmu0*t0*t1/(2*M + 2))
-    return (D0, DT, Dm)
+    D0_star = gamma*t3
+    DT_star = t3*(((1.0/2.0))*M*chi0*phi*t0*(omega + 1)**3/t2 - M*(2*t4*(alpha + 1) + 1) + gamma)
+    D_star = t3*(-M*(alpha*t5 + alpha*t6 + t5 + t6 + 1) + dgamma*phi + dmu0*t0*t1/(2*M + 2))
+    return (D0_star, DT_star, D_star)
 
 
 @njit(cache=True)
@@ -235,10 +236,10 @@ def transport_sonine2(M, omega, phi, alpha, alpha0, gamma, dgamma, chi, dchi, ch
     t69 = alpha*phi*t31*t60*(dchi*phi + t67)
     t70 = 4*t59
     t71 = dchi*phi**2
-    D0 = ((1.0/30.0))*math.sqrt(gamma)**3*t24*t44*t46*t48
-    DT = t46*(((1.0/30.0))*chi0*t24*t25*t29*t32*t33*t34*t47*t7*(((1.0/2.0))*M*t41*t56 - M*(phi*t57*t67 + 1) + gamma + ((5.0/32.0))*t61*t68) - t66*(chi0*t25*t49*t55*t56*t9*(6*t26 + t28*(t54 - 5)) + t1 + ((3.0/32.0))*t61*t65))
-    Dm = t46*(((1.0/30.0))*chi0*t24*t25*t29*t32*t33*t34*t47*t7*(-M*(alpha*t70 + t58*t71 + t70 + 2*t71 + 1) + dgamma*phi + dmu0*t25*(M + gamma)/(2*M + 2) - (3.0/32.0)*t68*t69) - t66*(dgamma*phi*t10 + dmu0*t25*t27*t55*(3*M**3*t26*t49 + t11*t54 - 5*t2*t3 + t2*(t5*(3*t14 - t53 + 5) + 11*t50 + t52*(13 - t51))) - (9.0/160.0)*t65*t69))
-    return (D0, DT, Dm)
+    D0_star = ((1.0/30.0))*math.sqrt(gamma)**3*t24*t44*t46*t48
+    DT_star = t46*(((1.0/30.0))*chi0*t24*t25*t29*t32*t33*t34*t47*t7*(((1.0/2.0))*M*t41*t56 - M*(phi*t57*t67 + 1) + gamma + ((5.0/32.0))*t61*t68) - t66*(chi0*t25*t49*t55*t56*t9*(6*t26 + t28*(t54 - 5)) + t1 + ((3.0/32.0))*t61*t65))
+    D_star = t46*(((1.0/30.0))*chi0*t24*t25*t29*t32*t33*t34*t47*t7*(-M*(alpha*t70 + t58*t71 + t70 + 2*t71 + 1) + dgamma*phi + dmu0*t25*(M + gamma)/(2*M + 2) - (3.0/32.0)*t68*t69) - t66*(dgamma*phi*t10 + dmu0*t25*t27*t55*(3*M**3*t26*t49 + t11*t54 - 5*t2*t3 + t2*(t5*(3*t14 - t53 + 5) + 11*t50 + t52*(13 - t51))) - (9.0/160.0)*t65*t69))
+    return (D0_star, DT_star, D_star)
 
 
 @njit(cache=True)
@@ -293,18 +294,12 @@ def evaluate(M, omega, phi, alpha, alpha0, gstar, order, use_dgamma, equipartiti
         else:
             gamma, iterations = solve_gamma(M[i], omega[i], alpha[i], alpha0[i], chi, chi0)
             dgamma_dphi_ = dgamma_dphi(M[i], omega[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0, dchi0)
-        dg = dgamma_dphi_ if use_dgamma else 0.0
-        p_star, beta, zeta_star, zeta0_star, nu_D_star = state(
-            M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0
-        )
+        dgamma = dgamma_dphi_ if use_dgamma else 0.0
+        p_star, beta, zeta_star, zeta0_star, nu_D_star = state(M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, chi, dchi, chi0)
         if order == 1:
-            D0_star, DT_star, D_star = transport_sonine1(
-                M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
-            )
+            D0_star, DT_star, D_star = transport_sonine1(M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dgamma, chi, dchi, chi0, dchi0, dmu0)
         elif order == 2:
-            D0_star, DT_star, D_star = transport_sonine2(
-                M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dg, chi, dchi, chi0, dchi0, dmu0
-            )
+            D0_star, DT_star, D_star = transport_sonine2(M[i], omega[i], phi[i], alpha[i], alpha0[i], gamma, dgamma, chi, dchi, chi0, dchi0, dmu0)
         else:
             D0_star, DT_star, D_star = math.nan, math.nan, math.nan
         if math.isinf(gstar[i]):

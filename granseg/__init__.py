@@ -9,8 +9,7 @@ generated/). SymPy is never imported at run time.
     phase_diagram                            BNE/RBNE boundary Lambda = 0
     simulate                                 DSMC of the Enskog(-Lorentz) equation for a scene
 """
-from .coefficients import COEFFICIENT_FIELDS, TransportCoefficients, coefficients
-from .thermal_diffusion import thermal_diffusion_factor
+from .coefficients import COEFFICIENT_FIELDS, TransportCoefficients, coefficients, thermal_diffusion_factor
 
 __all__ = ["COEFFICIENT_FIELDS", "PhaseDiagram", "TransportCoefficients", "coefficients", "phase_diagram",
            "simulate", "thermal_diffusion_factor"]

@@ -1,23 +1,26 @@
-"""The ``granseg`` command line.
+"""The ``granseg`` command line, and the theory subcommands.
 
     granseg coeffs  --d 3 --M 0.125 --omega 2 --phi 0.2 --alpha 0.5 [--alpha0 A] [--order N] [--gstar G|-inf] [--json]
     granseg phase   --phi F --alpha A [--gstar G|-inf] [--order N] [...]   (BNE/RBNE boundary)
+        here (theory: granseg.chain, granseg.phase_boundary)
     granseg figure  NAME [--out DIR] [--budget fast|paper]
     granseg reproduce [--out DIR] [--budget fast|paper]                   (every figure)
+        in granseg/figures/cli.py
     granseg simulate SCENE.toml|NAME [...]      (DSMC; see granseg simulate --help)
+        in granseg/dsmc/cli.py
 
 Bad input prints one line ``granseg: error: ...`` and exits with status 2.
 """
 from __future__ import annotations
 
 import argparse
-import importlib
 import json
 import math
 import sys
+from pathlib import Path
 
-#: Subcommands contributed by sub-packages: module name -> must define add_parser(subparsers).
-PLUGINS = ("granseg.dsmc.cli", "granseg.figures.cli")
+from .dsmc import cli as dsmc_cli
+from .figures import cli as figures_cli
 
 
 def _gstar(text: str) -> float:
@@ -40,13 +43,15 @@ def _add_physics(p: argparse.ArgumentParser) -> None:
 
 
 def _coeffs(args: argparse.Namespace) -> int:
-    from . import coefficients, thermal_diffusion_factor
+    from .coefficients import coefficients_and_lambda
 
-    kw = dict(d=args.d, M=args.M, omega=args.omega, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
-              order=args.order, dgamma=not args.no_dgamma, equipartition=args.equipartition)
-    result = coefficients(**kw).as_dict()
+    c, lam = coefficients_and_lambda(
+        d=args.d, M=args.M, omega=args.omega, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
+        gstar=0.0 if args.gstar is None else args.gstar, order=args.order,
+        dgamma=not args.no_dgamma, equipartition=args.equipartition)
+    result = c.as_dict()
     if args.gstar is not None:
-        result["Lambda"] = float(thermal_diffusion_factor(gstar=args.gstar, **kw))
+        result["Lambda"] = float(lam)
     if args.json:
         print(json.dumps(result))
     else:
@@ -55,6 +60,34 @@ def _coeffs(args: argparse.Namespace) -> int:
             if k == "Lambda" and math.isinf(args.gstar):
                 label = "Lambda/|g*| (|g*| -> inf)"
             print(f"{label:>26} = {v:.12g}")
+    return 0
+
+
+def _add_phase(sub) -> None:
+    p = sub.add_parser("phase", help="a BNE/RBNE phase diagram Lambda = 0 in the (sigma0/sigma, m0/m) plane")
+    p.add_argument("--phi", type=float, required=True, help="solid fraction, [0, 0.64)")
+    p.add_argument("--alpha", type=float, required=True, help="gas-gas restitution in (0, 1]")
+    p.add_argument("--alpha0", type=float, default=None, help="intruder-gas restitution (default alpha)")
+    p.add_argument("--gstar", type=_gstar, default=0.0, help="reduced gravity g* <= 0, or -inf (default 0)")
+    p.add_argument("--order", type=int, default=1, help="Sonine order (1 or 2)")
+    p.add_argument("--no-dgamma", action="store_true", help="drop d gamma/d phi (Ref. [G08])")
+    p.add_argument("--equipartition", action="store_true", help="impose T0 = T")
+    p.add_argument("--out", default=figures_cli.DEFAULT_OUT,
+                   help=f"output directory (default ./{figures_cli.DEFAULT_OUT})")
+    p.set_defaults(func=_phase)
+
+
+def _phase(args: argparse.Namespace) -> int:
+    """Draw the diagram (PNG + CSV) and print the boundary at a few omega."""
+    from .figures.phase import build_phase
+
+    pd, png, csv = build_phase(Path(args.out), phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
+                               gstar=args.gstar, order=args.order, dgamma=not args.no_dgamma,
+                               equipartition=args.equipartition)
+    print(f"{png}\n{csv}\n{pd.describe()}")
+    for w in (1.0, 2.0, 3.0, 4.0):
+        roots = pd.boundary_at(w)
+        print(f"  omega = {w:g}: M on the boundary = {', '.join(f'{m:.8g}' for m in roots) or 'none'}")
     return 0
 
 
@@ -86,14 +119,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--gstar", type=_gstar, default=None, help="reduced gravity g* <= 0, or -inf; prints Lambda")
     c.add_argument("--json", action="store_true", help="print one JSON object")
     c.set_defaults(func=_coeffs)
-    for name in PLUGINS:
-        try:
-            plugin = importlib.import_module(name)
-        except ModuleNotFoundError as exc:
-            if exc.name and name.startswith(exc.name):
-                continue  # that sub-package is not installed in this build
-            raise
-        plugin.add_parser(sub)
+    _add_phase(sub)
+    figures_cli.add_parser(sub)
+    dsmc_cli.add_parser(sub)
     return parser
 
 

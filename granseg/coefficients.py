@@ -1,12 +1,15 @@
-"""The diffusion transport coefficients of the intruder: ``granseg.coefficients``."""
+"""The public theory API: ``granseg.coefficients`` and ``granseg.thermal_diffusion_factor``.
+
+Both are one call of :func:`granseg.chain.evaluate` (one pass of the compiled chain);
+:func:`coefficients_and_lambda` returns both results of that single pass.
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass, fields as dc_fields
 
 import numpy as np
 
-from . import kernels
-from .parameters import Parameters, check_order, prepare
+from . import chain
 
 #: Attributes of :class:`TransportCoefficients` (and keys of ``granseg coeffs --json``).
 COEFFICIENT_FIELDS = (
@@ -50,34 +53,6 @@ class TransportCoefficients:
         return {f: np.asarray(getattr(self, f)).tolist() for f in COEFFICIENT_FIELDS}
 
 
-def check_closure(p: Parameters) -> None:
-    """Refuse phi > 0 where the dimension's closure lacks mu0 (D* needs d(mu0/T)/d phi)."""
-    mod = kernels.module(p.d)
-    if not mod.HAS_MU0 and np.any(p.phi > 0):
-        raise ValueError(f"phi > 0 is not available for d = {p.d}: no chemical-potential closure "
-                         f"(7.4) for this dimension; allowed phi = 0")
-
-
-def _finite(values: dict[str, np.ndarray], names, p: Parameters) -> None:
-    for name in names:
-        bad = ~np.isfinite(values[name])
-        if np.any(bad):
-            i = int(np.flatnonzero(np.ravel(bad))[0])
-            point = {k: float(np.ravel(getattr(p, k))[i]) for k in ("M", "omega", "phi", "alpha", "alpha0")}
-            raise FloatingPointError(f"{name} is not finite at {point}")
-
-
-def evaluate(d, M, omega, phi, alpha, alpha0=None, gstar=0.0, order=1, dgamma=True,
-             equipartition=False) -> tuple[Parameters, dict[str, np.ndarray]]:
-    """Validated, finite-checked run of the generated chain (shared by the public API)."""
-    p = prepare(d, M, omega, phi, alpha, alpha0, gstar)
-    order = check_order(order, kernels.orders(p.d))
-    check_closure(p)
-    values = kernels.evaluate(p, order, dgamma=dgamma, equipartition=equipartition)
-    _finite(values, COEFFICIENT_FIELDS + ("Lambda",), p)
-    return p, values
-
-
 def _unwrap(a: np.ndarray):
     return float(a) if a.ndim == 0 else a
 
@@ -91,8 +66,34 @@ def coefficients(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None, 
     dgamma=False drops d gamma/d phi from D* (the criterion of the paper's Ref. [G08]);
     equipartition=True imposes T0 = T. Arrays broadcast against each other.
     """
-    _, v = evaluate(d, M, omega, phi, alpha, alpha0, 0.0, order, dgamma, equipartition)
-    return TransportCoefficients(**{f: _unwrap(v[f]) for f in COEFFICIENT_FIELDS}, order=order)
+    return coefficients_and_lambda(d, M, omega, phi, alpha, alpha0, 0.0, order, dgamma=dgamma,
+                                   equipartition=equipartition)[0]
+
+
+def thermal_diffusion_factor(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None,
+                             gstar=0.0, order: int = 1, *, dgamma: bool = True,
+                             equipartition: bool = False) -> np.ndarray | float:
+    """Lambda = [beta D^T* - (p* + g*)(D0* + D*)] / (beta D0*)              (4)
+
+    Lambda > 0: the intruder rises relative to the gas (BNE); Lambda < 0: RBNE.
+    gstar <= 0; ``gstar=float('-inf')`` is the limit |g*| -> infinity, where Lambda itself
+    diverges: the value returned is then lim Lambda/|g*| = (D0* + D*)/(beta D0*), which
+    has the sign of Lambda, so its zero is the criterion D0* + D* = 0.
+    Other arguments as in :func:`granseg.coefficients`.
+    """
+    return coefficients_and_lambda(d, M, omega, phi, alpha, alpha0, gstar, order, dgamma=dgamma,
+                                   equipartition=equipartition)[1]
+
+
+def coefficients_and_lambda(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None,
+                            gstar=0.0, order: int = 1, *, dgamma: bool = True,
+                            equipartition: bool = False) -> tuple[TransportCoefficients, np.ndarray | float]:
+    """(coefficients, Lambda) from one pass of the chain; arguments as in
+    :func:`thermal_diffusion_factor`."""
+    _, v = chain.evaluate(d, M, omega, phi, alpha, alpha0, gstar, order, dgamma=dgamma,
+                          equipartition=equipartition)
+    c = TransportCoefficients(**{f: _unwrap(v[f]) for f in COEFFICIENT_FIELDS}, order=int(order))
+    return c, _unwrap(v["Lambda"])
 
 
 assert tuple(f.name for f in dc_fields(TransportCoefficients))[:-1] == COEFFICIENT_FIELDS

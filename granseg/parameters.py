@@ -18,6 +18,10 @@ PHI_MAX = {3: 0.64, 2: 0.82}
 M_RANGE = (1e-12, 1e12)
 OMEGA_RANGE = (1e-4, 1e4)
 DIMENSIONS = tuple(sorted(PHI_MAX))
+#: The physical parameters in the order of every argument list of the chain (the
+#: generated ``evaluate`` driver and the fields of :class:`Parameters`); the run-time twin
+#: of derivations.symbols.PARAMETERS, which tests/test_generated_fresh.py compares.
+PARAMETERS = ("M", "omega", "phi", "alpha", "alpha0", "gstar")
 
 
 @dataclass(frozen=True)
@@ -32,6 +36,10 @@ class Parameters:
     alpha0: np.ndarray
     gstar: np.ndarray
     shape: tuple[int, ...]
+
+    def flat(self) -> list[np.ndarray]:
+        """The parameter arrays, raveled, in the order PARAMETERS (the chain's arguments)."""
+        return [np.ravel(getattr(self, name)) for name in PARAMETERS]
 
 
 def _as_array(name: str, value) -> np.ndarray:
@@ -71,9 +79,8 @@ def check_order(order, available: tuple[int, ...]) -> int:
 def prepare(d, M, omega, phi, alpha, alpha0=None, gstar=0.0) -> Parameters:
     """Validate the physical parameters and broadcast them to one shape."""
     d = check_dimension(d)
-    arrays = {name: _as_array(name, v) for name, v in
-              (("M", M), ("omega", omega), ("phi", phi), ("alpha", alpha),
-               ("alpha0", alpha if alpha0 is None else alpha0), ("gstar", gstar))}
+    values = (M, omega, phi, alpha, alpha if alpha0 is None else alpha0, gstar)
+    arrays = {name: _as_array(name, v) for name, v in zip(PARAMETERS, values)}
     check_range("M", arrays["M"], *M_RANGE, lo_open=False, hi_open=False)
     check_range("omega", arrays["omega"], *OMEGA_RANGE, lo_open=False, hi_open=False)
     check_range("phi", arrays["phi"], 0.0, PHI_MAX[d], lo_open=False, hi_open=True)
@@ -89,4 +96,4 @@ def prepare(d, M, omega, phi, alpha, alpha0=None, gstar=0.0) -> Parameters:
         raise ValueError(f"parameter arrays do not broadcast: {shapes}") from None
     shape = b[0].shape
     b = [np.array(x, dtype=float) for x in b]  # owned, contiguous copies (0-d stays 0-d)
-    return Parameters(d, *b[:5], b[5], shape)
+    return Parameters(d, **dict(zip(PARAMETERS, b)), shape=shape)

@@ -22,9 +22,9 @@ import numpy as np
 from scipy import ndimage
 from scipy.optimize import brentq
 
-from . import kernels
-from .coefficients import check_closure
-from .parameters import Parameters, check_order, prepare
+from . import chain
+from .chain import PointLambda
+from .parameters import Parameters, prepare
 
 #: Region names by the sign of Lambda.
 LABELS = {1: "BNE", -1: "RBNE"}
@@ -59,30 +59,6 @@ class Boundary:
         return int(self.omega.size)
 
 
-class _PointLambda:
-    """Lambda(omega, M) at one point through the compiled chain, no per-call validation.
-
-    The physical parameters other than (omega, M) are validated once; omega, M > 0 is the
-    caller's invariant. Counts evaluations (for the benchmark).
-    """
-
-    def __init__(self, p: Parameters, order: int, dgamma: bool, equipartition: bool):
-        self._mod = kernels.module(p.d)
-        scalars = [float(np.ravel(a)[0]) for a in (p.phi, p.alpha, p.alpha0, p.gstar)]
-        self._args = [np.array([1.0]), np.array([1.0])] + [np.array([s]) for s in scalars]
-        self._flags = (order, bool(dgamma), bool(equipartition))
-        self._out = np.empty((1, len(self._mod.FIELDS)))
-        self._col = self._mod.FIELDS.index("Lambda")
-        self.calls = 0
-
-    def __call__(self, omega: float, M: float) -> float:
-        self._args[0][0] = M
-        self._args[1][0] = omega
-        self._mod.evaluate(*self._args, *self._flags, self._out)
-        self.calls += 1
-        return float(self._out[0, self._col])
-
-
 @dataclass(frozen=True)
 class PhaseDiagram:
     """Sign grid and boundary curves of Lambda in the (omega, M) window.
@@ -101,7 +77,7 @@ class PhaseDiagram:
     settings: dict
     log_M: bool
     evaluations: int
-    _point: _PointLambda = field(repr=False, compare=False)
+    _point: PointLambda = field(repr=False, compare=False)
 
     @property
     def empty(self) -> bool:
@@ -176,7 +152,7 @@ MAX_GRID_POINTS = 16_000_000
 
 def _grid_Lambda(p: Parameters, *, order: int, dgamma: bool, equipartition: bool) -> np.ndarray:
     """Lambda on validated parameters; a non-finite value raises (no NaN leaves the API)."""
-    lam = kernels.evaluate(p, order, dgamma=dgamma, equipartition=equipartition)["Lambda"]
+    lam = chain.run(p, order, dgamma=dgamma, equipartition=equipartition)["Lambda"]
     bad = ~np.isfinite(lam)
     if np.any(bad):
         i, j = np.argwhere(bad)[0]
@@ -247,13 +223,11 @@ def phase_diagram(d: int = 3, phi: float = 0.1, alpha: float = 0.8, alpha0: floa
 
     omega = np.linspace(w_lo, w_hi, n_w)
     M = np.geomspace(m_lo, m_hi, n_m) if log_M else np.linspace(m_lo, m_hi, n_m)
-    p = prepare(d, M[None, :], omega[:, None], phi, alpha, alpha0, gstar)
-    order = check_order(order, kernels.orders(p.d))
-    check_closure(p)
+    p, order = chain.validate(d, M[None, :], omega[:, None], phi, alpha, alpha0, gstar, order)
     lam = _grid_Lambda(p, order=order, dgamma=dgamma, equipartition=equipartition)
     sign = np.nan_to_num(np.sign(lam), nan=0.0).astype(np.int8)
 
-    point = _PointLambda(p, order, dgamma, equipartition)
+    point = PointLambda(p, order, dgamma, equipartition)
     u = np.log(M) if log_M else M
     branches = tuple(_branches(omega, u, lam, point, log_M, refine))
     settings = dict(d=p.d, phi=float(phi), alpha=float(alpha),
@@ -263,7 +237,7 @@ def phase_diagram(d: int = 3, phi: float = 0.1, alpha: float = 0.8, alpha0: floa
                         int(lam.size) + point.calls, point)
 
 
-def _branches(omega, u, lam, point: _PointLambda, log_M: bool, refine: bool):
+def _branches(omega, u, lam, point: PointLambda, log_M: bool, refine: bool):
     """Zero contours of Lambda (x = omega, y = u = ln M or M), each vertex refined."""
     gen = contourpy.contour_generator(x=omega, y=u, z=np.ma.masked_invalid(lam.T),
                                       name="serial", line_type="Separate")

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import kernels
+from . import chain
 from .parameters import prepare
 
 
@@ -37,12 +37,7 @@ def reference_state(d: int, M: float, omega: float, phi: float, alpha: float,
     p = prepare(d, M, omega, phi, alpha, alpha0)
     if p.shape != ():
         raise ValueError("reference_state takes scalar parameters")
-    mod = kernels.module(p.d)
-    M_, om, ph, a, a0 = (float(x) for x in (p.M, p.omega, p.phi, p.alpha, p.alpha0))
-    chi, dchi, chi0, _dchi0, _dmu0 = mod.closures(ph, om)
-    gamma, _ = mod.solve_gamma(M_, om, a, a0, chi, chi0)
-    p_star, _beta, zeta_star, zeta0_star, _nu = mod.state(M_, om, ph, a, a0, gamma, chi, dchi, chi0)
-    values = (chi, chi0, p_star, zeta_star, zeta0_star, gamma)
+    values = chain.reference(p)
     if not np.all(np.isfinite(values)):
         raise ValueError(f"the reference state is not finite at d={d}, M={M}, omega={omega}, phi={phi}")
-    return ReferenceState(*(float(v) for v in values))
+    return ReferenceState(**{k: float(v) for k, v in zip(chain.REFERENCE_FIELDS, values)})

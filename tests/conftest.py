@@ -1,7 +1,4 @@
-"""Shared test fixtures: the repository root on sys.path (for derivations/, tools/)."""
-import sys
+"""Shared test constants (derivations/ and tools/ are importable: pyproject's pythonpath)."""
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))

@@ -1,4 +1,4 @@
-"""The public API and CLI contract: names, shapes, errors (issue 2, items 6-8)."""
+"""The public API and CLI contract: names, shapes, errors (README "Python API", "Command line")."""
 import json
 import math
 import subprocess
@@ -44,6 +44,18 @@ def test_strong_gravity_limit_is_the_limit_of_finite_gstar():
     lim = granseg.thermal_diffusion_factor(**POINT, gstar=-math.inf)
     g = -1e8
     assert granseg.thermal_diffusion_factor(**POINT, gstar=g) / abs(g) == pytest.approx(lim, rel=1e-6)
+
+
+def test_one_pass_gives_coefficients_and_lambda():
+    # granseg coeffs --gstar runs the chain once: the pair must equal both separate calls,
+    # and Lambda must be (4) evaluated on the returned coefficients.
+    from granseg.coefficients import coefficients_and_lambda
+
+    c, lam = coefficients_and_lambda(**POINT, gstar=-0.7, order=2)
+    assert c.as_dict() == granseg.coefficients(**POINT, order=2).as_dict()
+    assert lam == granseg.thermal_diffusion_factor(**POINT, gstar=-0.7, order=2)
+    by_4 = (c.beta * c.DT_star - (c.p_star - 0.7) * (c.D0_star + c.D_star)) / (c.beta * c.D0_star)
+    assert lam == pytest.approx(by_4, rel=1e-13)
 
 
 def test_variants():

@@ -1,4 +1,4 @@
-"""THEORY.md §3, check 3: the elastic limit of the second Sonine coefficients is classical.
+"""docs/THEORY.md, check 3: the elastic limit of the second Sonine coefficients is classical.
 
 At α = α0 = 1, d = 3 (so γ = 1, ∂φγ = 0, ζ* = 0) the paper's D0*[2], D^T*[2], D*[2]
 ((a1)-(a12), derived in derivations/second_sonine.py) must equal the classical second

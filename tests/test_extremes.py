@@ -15,7 +15,7 @@ import granseg
 from granseg.parameters import M_RANGE, OMEGA_RANGE, PHI_MAX
 
 
-@pytest.mark.parametrize("order", granseg.kernels.orders(3))
+@pytest.mark.parametrize("order", granseg.chain.orders(3))
 def test_corners_of_the_parameter_box_are_finite_and_signed(order):
     M = [M_RANGE[0], 1e-3, 1.0, 1e3, M_RANGE[1]]
     omega = [OMEGA_RANGE[0], 0.2, 1.0, 10.0, OMEGA_RANGE[1]]

@@ -1,8 +1,7 @@
-"""The qualitative claims of the paper's figures (THEORY.md section 4), asserted on the computed curves.
+"""The qualitative claims of the paper's figures (docs/THEORY.md, "Figures"), asserted on the computed curves.
 
 Where the computation contradicts a claim, docs/FINDINGS.md records the evidence and the test
-asserts what is true, with the paper's sentence quoted next to it. Claims that need the second
-Sonine approximation are skipped only while granseg.kernels.orders(3) lacks order 2.
+asserts what is true, with the paper's sentence quoted next to it.
 """
 import csv
 import math
@@ -14,9 +13,6 @@ import granseg
 from granseg.cli import main
 from granseg.figures import NAMES, REGISTRY, diffusion, dilute_lambda, dsmc_points, phase, temperature
 
-HAS_ORDER2 = 2 in granseg.kernels.orders(3)
-needs_order2 = pytest.mark.skipif(not HAS_ORDER2, reason="second Sonine (order 2) not available yet: "
-                                  "granseg.kernels.orders(3) lacks 2")
 GRID = (200, 200)
 S1, S1_NODG, S2 = phase.SONINE1, phase.SONINE1_NO_DGAMMA, phase.SONINE2
 
@@ -24,7 +20,7 @@ S1, S1_NODG, S2 = phase.SONINE1, phase.SONINE1_NO_DGAMMA, phase.SONINE2
 @pytest.fixture(scope="module")
 def dias():
     """{figure: {curve: PhaseDiagram}} for fig3-fig6 at a test-sized grid."""
-    return {name: phase.diagrams(name, grid=GRID)[0] for name in ("fig3", "fig4", "fig5", "fig6")}
+    return {name: phase.diagrams(name, grid=GRID) for name in ("fig3", "fig4", "fig5", "fig6")}
 
 
 def lowest(pd, w):
@@ -74,7 +70,6 @@ def test_fig3_dgamma_matters_little_only_at_moderate_size_ratios(dias):
     assert rel[3.0] > 0.15 and rel[5.0] > 0.20  # computed 18.9 % and 23.8 %
 
 
-@needs_order2
 def test_fig3_first_sonine_overestimates_rbne_at_large_mass_and_size_ratios(dias):
     """'the first Sonine approximation ... overestimates dramatically the predictions of the second
     Sonine approximation, especially at large mass and size ratios' (RBNE lies below the curve)."""
@@ -100,7 +95,6 @@ def test_fig4_dgamma_pair_closer_than_in_fig3(dias):
         _max_log_gap(dias["fig3"][S1], dias["fig3"][S1_NODG], ws)
 
 
-@needs_order2
 def test_fig4_sonine_curves_closer_than_in_fig3(dias):
     """'The results also show that the quantitative discrepancies between both Sonine solutions
     decrease as the volume fraction phi increases' (lower branch; fig. fig4 vs fig3)."""
@@ -124,7 +118,7 @@ def test_fig5_curves_collapse(dias):
     whole, _ = phase.boundary_spread(d, np.linspace(0.5, 5.0, 19))
     # regression guards of the computed 0.99 % and 1.23 % (FINDINGS F3), not the paper's claim:
     assert inner < 0.01 and whole < 0.015
-    assert len(d) == (3 if HAS_ORDER2 else 2)
+    assert len(d) == 3
 
 
 def test_fig5_rbne_at_large_mass_or_small_size_ratio(dias):
@@ -142,7 +136,6 @@ def test_fig2_first_sonine_gives_no_segregation():
         assert np.max(np.abs(lam)) < 1e-12
 
 
-@needs_order2
 def test_fig2_second_sonine_lambda_nonzero_and_non_monotonic():
     """'thermal segregation appears (Lambda != 0) for a dilute gas even in the absence of gravity ...
     showing a non monotonic dependence of Lambda on the diameter ratio'."""
@@ -153,7 +146,6 @@ def test_fig2_second_sonine_lambda_nonzero_and_non_monotonic():
 
 
 # -- fig6 -------------------------------------------------------------------------------------------
-@needs_order2
 def test_fig6_dissipation_shrinks_bne_and_nonequipartition_matters_more_at_large_omega(dias):
     """'the main effect of collisional dissipation is to reduce the size of the BNE' and the impact of
     nonequipartition is important 'especially as the size ratio increases'."""
@@ -167,7 +159,6 @@ def test_fig6_dissipation_shrinks_bne_and_nonequipartition_matters_more_at_large
 
 
 # -- mu2, mu15 --------------------------------------------------------------------------------------
-@needs_order2
 @pytest.mark.parametrize("M", [0.125, 0.2])
 def test_mu_first_sonine_underestimates_d0_of_light_intruders(M):
     """'some disagreement appears with the first Sonine approximation for strong dissipation when the
@@ -184,7 +175,6 @@ def test_mu_first_sonine_underestimates_d0_of_light_intruders(M):
     assert abs(r1[0] - r2[0]) > abs(r1[-2] - r2[-2])  # the disagreement grows with dissipation
 
 
-@needs_order2
 def test_mu_heavy_intruder_sonine_orders_indistinguishable():
     """Paper: 'when the intruder is heavier than gas particles the first and second Sonine
     approximations are practically indistinguishable in the complete range of values of alpha
@@ -253,8 +243,6 @@ def test_bad_budget_names_the_parameter():
 @pytest.mark.slow
 def test_fign2_with_real_dsmc_on_a_tiny_budget(tmp_path, monkeypatch):
     """The DSMC path end to end (built-in scene fign2, a tiny budget): symbols land in the CSV."""
-    if dsmc_points._dsmc()[0] is None:
-        pytest.skip(dsmc_points._dsmc()[1])
     monkeypatch.setitem(dsmc_points.BUDGETS, "fast", {
         "budget.particles": 400, "budget.intruders": 400, "budget.equilibration": 1.0,
         "budget.duration": 2.0, "budget.batches": 2})

@@ -4,7 +4,7 @@ Reference: the same SymPy expressions (derivations/) evaluated by mpmath at 50 s
 digits, with gamma solved by mpmath's bracketing solver to full precision. This measures
 what the generated double-precision code loses to cancellation (near alpha = 1, near
 mechanical equivalence, at extreme M), not whether the formulas are right.
-Tolerance (issue 3): 1e-9 relative, with an absolute floor of 1e-12 times the largest of
+Tolerance (docs/THEORY.md, "Checks"): 1e-9 relative, with an absolute floor of 1e-12 times the largest of
 |D0*|, |D*|, |D^T*| at that point, where a coefficient is itself near zero.
 """
 from functools import lru_cache
@@ -70,7 +70,7 @@ def _points(n, seed=7):
     return Mv, wv, pv, av
 
 
-@pytest.mark.parametrize("order", granseg.kernels.orders(3))
+@pytest.mark.parametrize("order", granseg.chain.orders(3))
 def test_generated_kernels_match_50_digit_evaluation(order, record_property):
     n = 1000
     Mv, wv, pv, av = _points(n)

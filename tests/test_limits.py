@@ -1,4 +1,4 @@
-"""Symbolic limit checks of the first-Sonine theory (THEORY.md §3, checks 1, 2 and 4).
+"""Symbolic limit checks of the first-Sonine theory (docs/THEORY.md, checks 1, 2 and 4).
 
 References: the identities themselves are the paper's own consistency checks
 (mechanically equivalent particles: gamma = 1, D^T* = 0, D0* = -D*; dilute first Sonine:

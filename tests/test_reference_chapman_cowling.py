@@ -2,7 +2,7 @@
 
 Each test compares the reference with a fact that does not come from the reference's own
 formulas, and names where that fact comes from.  The reference is then used by
-tests/test_elastic_limit.py as the classical side of THEORY.md §3, check 3.
+tests/test_elastic_limit.py as the classical side of docs/THEORY.md, check 3.
 """
 from fractions import Fraction
 
@@ -167,7 +167,7 @@ def test_rayleigh_limit_ratio_tends_to_one():
 # --------------------------------------------------------------------------------------
 @pytest.mark.parametrize("order", [1, 2])
 def test_mechanically_equivalent(order):
-    """M = ω = 1 (the paper's own check, THEORY.md §3.1): D^T* = 0 and D0* = -D*, dilute and
+    """M = ω = 1 (the paper's own check, docs/THEORY.md check 1): D^T* = 0 and D0* = -D*, dilute and
     dense.  At order 2, D^T* = 0 needs the gas heat-conduction coupling with exactly its
     Enskog weight (1 + 12 φ chi/5)/chi; dropping it leaves D^T* ≠ 0."""
     for phi in PHIS:

@@ -3,7 +3,7 @@
 References: gamma is checked against an independent implementation of (n4.1) written
 here from the printed (n5), (n6) and solved by scipy's brentq; d gamma/d phi (generated
 from the implicit differentiation (n7)) against a central finite difference of the
-solver itself, on the grid named in issue 2.
+solver itself, on GRID below (mass ratios 1e-3..1e3, phi up to 0.6, alpha down to 0.05).
 """
 import itertools
 import math
@@ -13,7 +13,7 @@ import pytest
 from scipy.optimize import brentq
 
 import granseg
-from granseg import kernels
+from granseg import chain
 
 GRID = dict(
     M=np.logspace(-3, 3, 13),
@@ -59,14 +59,14 @@ def test_gamma_matches_independent_brentq():
 def test_gamma_solver_iterations_are_bounded():
     M, omega, phi, alpha = _points()
     p = granseg.parameters.prepare(3, M, omega, phi, alpha)
-    its = kernels.evaluate(p, 1)["iterations"]
+    its = chain.run(p, 1)["iterations"]
     # Bracket doubling is logarithmic in gamma/gamma_min and Newton from the right is
     # quadratic: a few dozen at the very most, far below the cap of 200.
     assert its.max() <= 40, its.max()
 
 
 def _dgamma_fd(M, omega, phi, alpha, h):
-    mod = kernels.module(3)
+    mod = chain.kernels(3)
 
     def gamma_at(x):
         chi, _, chi0, _, _ = mod.closures(x, omega)

@@ -14,15 +14,9 @@ it, else the first. Targets: >= 1e6 evaluations/s/core incl. the gamma solve; <=
 from __future__ import annotations
 
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
-
-ROOT = Path(__file__).resolve().parent.parent
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
 
 PARAMS = dict(phi=0.1, alpha=0.8, gstar=0.0)  # fig3
 WINDOW = dict(omega_range=(0.5, 5.0), M_range=(0.1, 100.0))
@@ -87,18 +81,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeat", type=int, default=5)
     args = ap.parse_args(argv)
 
-    from granseg import kernels
+    from granseg import chain
     from granseg.parameters import prepare
     from granseg.phase_boundary import phase_diagram
 
-    order = max(kernels.orders(3))
+    order = max(chain.orders(3))
     n = args.grid
     run = lambda: phase_diagram(3, **PARAMS, order=order, grid=(n, n), **WINDOW)  # noqa: E731
     run()  # compile / load the numba cache
     t_pd, pd = best_of(run, args.repeat)
     W, MM = np.meshgrid(pd.omega, pd.M, indexing="ij")
     p = prepare(3, MM, W, PARAMS["phi"], PARAMS["alpha"], None, PARAMS["gstar"])
-    t_grid, v = best_of(lambda: kernels.evaluate(p, order), args.repeat)
+    t_grid, v = best_of(lambda: chain.run(p, order), args.repeat)
     lam_k = v["Lambda"].ravel()
     refine_evals = pd.evaluations - n * n
     rate_k = n * n / t_grid

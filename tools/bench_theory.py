@@ -75,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
     import granseg
 
     Mv, wv, pv, av = _points(args.n)
-    orders = granseg.kernels.orders(3)
+    orders = granseg.chain.orders(3)
     print(f"{'order':>5} {'granseg [eval/s]':>18} {'baseline [eval/s]':>18} {'ratio':>8} {'agree':>9}")
     previous, t_prev = None, None
     for order in orders:

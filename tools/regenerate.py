@@ -35,11 +35,26 @@ FIELDS = (
 )
 
 
-#: Sonine orders and the derivation module whose coefficients(d) gives (D0*, D^T*, D*).
-#: A new order is one more entry here (and its derivation module).
-SONINE_ORDERS = {1: "derivations.first_sonine", 2: "derivations.second_sonine"}
-SONINE_LABELS = {1: "(n2), (n3), (5)", 2: "(a1)-(a12)"}
-SONINE_EXTRA_SOURCES = {2: ["derivations/collision_integrals.py"]}
+@dataclass(frozen=True)
+class SonineOrder:
+    """One Sonine approximation of (D0*, D^T*, D*): where its formulas come from.
+
+    ``module`` is a derivation module whose ``coefficients(d)`` returns the dict
+    {"D0_star", "DT_star", "D_star"} of SymPy expressions in the symbols of STATE; it is
+    emitted as the kernel ``transport_sonine<N>`` and dispatched on by ``evaluate``.
+    """
+
+    module: str
+    labels: str  # the paper's equation labels, for the kernel's docstring
+    extra_sources: tuple[str, ...] = ()  # further derivation files it reads (for the digest)
+
+
+#: The Sonine orders emitted for every dimension. A new order is one entry here plus its
+#: derivation module (docs/THEORY.md, "Adding a Sonine order").
+SONINE_ORDERS = {
+    1: SonineOrder("derivations.first_sonine", "(n2), (n3), (5)"),
+    2: SonineOrder("derivations.second_sonine", "(a1)-(a12)", ("derivations/collision_integrals.py",)),
+}
 
 
 @dataclass
@@ -49,6 +64,17 @@ class Function:
     doc: str
     body: list[tuple[str, str]]
     returns: str
+
+    @property
+    def targets(self) -> str:
+        """The output names, comma-separated: the left-hand side of a call in ``evaluate``."""
+        return self.returns.strip("()")
+
+    def call(self, parameters: tuple[str, ...], args: list[str] | None = None) -> str:
+        """The argument list of a call from inside ``evaluate``'s loop over points i:
+        parameters are element i of the driver's arrays, every other argument the local
+        variable of the same name."""
+        return ", ".join(f"{a}[i]" if a in parameters else a for a in (self.args if args is None else args))
 
 
 class KernelPrinter(PythonCodePrinter):
@@ -115,7 +141,7 @@ def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
         emit("residual_dgamma", [gamma, M, omega, alpha, alpha0, chi, chi0],
              {"dF": temperature_ratio.residual_dgamma(d)}, "dF/dgamma, for Newton. (n4.1)"),
         emit("dgamma_dphi", [M, omega, alpha, alpha0, gamma, chi, dchi, chi0, dchi0],
-             {"dg": temperature_ratio.dgamma_dphi(d)},
+             {"dgamma_dphi_": temperature_ratio.dgamma_dphi(d)},
              "d gamma/d phi by implicit differentiation of (n4.1). (n7)"),
         emit("state", [M, omega, phi, alpha, alpha0, gamma, chi, dchi, chi0], {
             "p_star": equation_of_state.pressure(d), "beta": equation_of_state.beta(d),
@@ -123,20 +149,20 @@ def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
             "nu_D_star": first_sonine.nu_D_star(d),
         }, "(p*, beta, zeta*, zeta0*, nu_D*). (n1), (2.2), (n5), (n6), (n4)"),
         emit("thermal_diffusion_factor", [tdf.p, tdf.b, tdf.D0, tdf.D, tdf.DT, tdf.g],
-             {"lam": tdf.thermal_diffusion_factor()}, "Lambda. (4)"),
+             {"Lambda": tdf.thermal_diffusion_factor()}, "Lambda. (4)"),
         emit("strong_gravity_limit", [tdf.b, tdf.D0, tdf.D],
-             {"lam": tdf.strong_gravity_limit()}, "lim Lambda/|g*| for g* -> -inf. (4), (7)"),
+             {"Lambda": tdf.strong_gravity_limit()}, "lim Lambda/|g*| for g* -> -inf. (4), (7)"),
     ]
     orders = []
-    for order, module_name in SONINE_ORDERS.items():
-        c = importlib.import_module(module_name).coefficients(d)
-        for path in [module_name.replace(".", "/") + ".py", *SONINE_EXTRA_SOURCES.get(order, [])]:
+    for order, entry in SONINE_ORDERS.items():
+        c = importlib.import_module(entry.module).coefficients(d)
+        for path in [entry.module.replace(".", "/") + ".py", *entry.extra_sources]:
             if path not in sources:
                 sources.append(path)
         orders.append(order)
         fns.append(emit(f"transport_sonine{order}", list(STATE),
-                        {"D0": c["D0_star"], "DT": c["DT_star"], "Dm": c["D_star"]},
-                        f"(D0*, D^T*, D*) in Sonine order {order}. {SONINE_LABELS[order]}"))
+                        {k: c[k] for k in ("D0_star", "DT_star", "D_star")},
+                        f"(D0*, D^T*, D*) in Sonine order {order}. {entry.labels}"))
     return fns, orders, sources
 
 
@@ -152,15 +178,21 @@ def digest(paths: list[str]) -> str:
 def render_all() -> dict[Path, str]:
     """{path: source} for every generated module."""
     from derivations.closures import CLOSURES
+    from derivations.symbols import PARAMETERS
 
+    parameters = tuple(map(str, PARAMETERS))
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), keep_trailing_newline=True,
                              undefined=jinja2.StrictUndefined)
     template = env.get_template("dimension_module.py.j2")
     out: dict[Path, str] = {}
     for d in sorted(CLOSURES):
         fns, orders, sources = dimension_functions(int(d))
+        k = {fn.name: fn for fn in fns}
+        if k["residual"].args[0] != "gamma":
+            raise RuntimeError("residual must take gamma first: solve_gamma passes its iterate there")
         out[GENERATED / f"kernels_d{d}.py"] = template.render(
-            d=d, closure_name=CLOSURES[d].name, functions=fns, orders=orders,
+            d=d, closure_name=CLOSURES[d].name, functions=fns, k=k, parameters=parameters,
+            gamma_args=k["residual"].args[1:], orders=orders,
             sources=sources, digest=digest(sources), fields=FIELDS,
             has_mu0=CLOSURES[d].mu0_excess is not None,
         )
@@ -175,7 +207,6 @@ def main(argv: list[str] | None = None) -> int:
         env = dict(os.environ, PYTHONHASHSEED="0")
         return subprocess.call([sys.executable, "-m", "tools.regenerate", *(argv or sys.argv[1:])],
                                cwd=ROOT, env=env)
-    sys.path.insert(0, str(ROOT))
     stale = []
     for path, text in render_all().items():
         current = path.read_text() if path.exists() else None

@@ -5,8 +5,8 @@
 
 Figure labels are the paper's: ``fign1``, ``fign2`` (temperature ratio), ``mu2``, ``mu15``
 (D0 vs DSMC), ``fig2`` (dilute Lambda), ``fig3``-``fig6`` (BNE/RBNE phase diagrams).
-A series the code cannot compute yet (second Sonine order, DSMC) is named as missing
-on the plot, in the CSV header and in the result's status ("partial"), never an error.
+A series that was not computed (the DSMC symbols when a caller skips the simulation) is
+named as missing on the plot, in the CSV header and in the result's status ("partial").
 """
 from __future__ import annotations
 

@@ -9,8 +9,6 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from .. import kernels
-
 #: Approximation names used in legends, CSV and the summary.
 SONINE1_NO_DGAMMA = "first Sonine, d gamma/d phi = 0 [G08]"
 SONINE1 = "first Sonine"
@@ -41,16 +39,6 @@ class FigureResult:
     missing: list[str] = field(default_factory=list)
     numbers: dict = field(default_factory=dict)
     seconds: float = 0.0
-
-
-def has_order(order: int, d: int = 3) -> bool:
-    """Whether the generated kernels provide this Sonine order."""
-    return order in kernels.orders(d)
-
-
-def order_missing(order: int, d: int = 3) -> str:
-    return (f"{SONINE2 if order == 2 else f'Sonine order {order}'}: not available "
-            f"(granseg.kernels.orders({d}) = {kernels.orders(d)})")
 
 
 def agg_figure(ncols: int = 1, width: float = 5.2, height: float = 4.0):

@@ -1,8 +1,6 @@
-"""CLI subcommands ``figure``, ``phase`` and ``reproduce`` (plugged into granseg.cli).
+"""CLI subcommands ``figure`` and ``reproduce`` (registered by granseg.cli).
 
     granseg figure NAME [--out DIR] [--budget fast|paper]
-    granseg phase --phi F --alpha A [--alpha0 A0] [--gstar G|-inf] [--order N]
-                  [--no-dgamma] [--equipartition] [--out DIR]
     granseg reproduce [--out DIR] [--budget fast|paper]
 
 ``reproduce`` builds every figure with a progress bar on stderr, prints a summary table
@@ -12,7 +10,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 DEFAULT_OUT = "granseg-figures"
 
@@ -25,23 +22,10 @@ def _names():
 
 def add_parser(sub) -> None:
     """Register the subcommands on the ``granseg`` subparsers object."""
-    from ..cli import _gstar
-
     f = sub.add_parser("figure", help="one figure of the paper: PNG + CSV")
     f.add_argument("name", choices=_names(), help="the paper's figure label")
     _out_budget(f)
     f.set_defaults(func=_figure)
-
-    p = sub.add_parser("phase", help="a BNE/RBNE phase diagram Lambda = 0 in the (sigma0/sigma, m0/m) plane")
-    p.add_argument("--phi", type=float, required=True, help="solid fraction, [0, 0.64)")
-    p.add_argument("--alpha", type=float, required=True, help="gas-gas restitution in (0, 1]")
-    p.add_argument("--alpha0", type=float, default=None, help="intruder-gas restitution (default alpha)")
-    p.add_argument("--gstar", type=_gstar, default=0.0, help="reduced gravity g* <= 0, or -inf (default 0)")
-    p.add_argument("--order", type=int, default=1, help="Sonine order (1 or 2)")
-    p.add_argument("--no-dgamma", action="store_true", help="drop d gamma/d phi (Ref. [G08])")
-    p.add_argument("--equipartition", action="store_true", help="impose T0 = T")
-    p.add_argument("--out", default=DEFAULT_OUT, help=f"output directory (default ./{DEFAULT_OUT})")
-    p.set_defaults(func=_phase)
 
     r = sub.add_parser("reproduce", help="every figure of the paper, with a summary table")
     _out_budget(r)
@@ -62,19 +46,6 @@ def _figure(args: argparse.Namespace) -> int:
     print(f"  {res.key}")
     for m in res.missing:
         print(f"  missing: {m}")
-    return 0
-
-
-def _phase(args: argparse.Namespace) -> int:
-    from .phase import build_phase
-
-    pd, png, csv = build_phase(Path(args.out), phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
-                               gstar=args.gstar, order=args.order, dgamma=not args.no_dgamma,
-                               equipartition=args.equipartition)
-    print(f"{png}\n{csv}\n{pd.describe()}")
-    for w in (1.0, 2.0, 3.0, 4.0):
-        roots = pd.boundary_at(w)
-        print(f"  omega = {w:g}: M on the boundary = {', '.join(f'{m:.8g}' for m in roots) or 'none'}")
     return 0
 
 

@@ -13,8 +13,7 @@ import numpy as np
 
 from .. import coefficients
 from . import dsmc_points
-from ._common import (SONINE1, SONINE2, FigureResult, Series, agg_figure, draw, finish, has_order,
-                      note_missing, order_missing)
+from ._common import SONINE1, SONINE2, FigureResult, Series, agg_figure, draw, finish, note_missing
 
 OMEGA, PHI = 2.0, 0.2
 PANELS = {"mu2": (0.125, 2.0), "mu15": (0.2, 0.5)}
@@ -33,11 +32,9 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
     rows, why = dsmc_points.points(name, budget, progress)
     if why:
         res.missing.append(why)
-    if not has_order(2):
-        res.missing.append(order_missing(2))
     lo = min([ALPHA[0]] + [r["alpha"] for r in rows])
     alpha = np.linspace(lo, 1.0, 101)
-    best = 2 if has_order(2) else 1
+    best = 2
     stored, source = dsmc_points.stored_points(OMEGA, PHI)
     if stored:
         norm_notes.append(f"'DSMC, stored long run' from {source} (each M divided by its alpha = 1 point)")
@@ -46,9 +43,8 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
     for panel, (M, ax) in enumerate(zip(PANELS[name], axes)):
         mine = []
         for order, label, ls in ((2, SONINE2, "-"), (1, SONINE1, "--")):
-            if has_order(order):
-                mine.append(Series(label, alpha, d0_ratio(M, alpha, order), panel=panel,
-                                   style=dict(color="k", ls=ls)))
+            mine.append(Series(label, alpha, d0_ratio(M, alpha, order), panel=panel,
+                               style=dict(color="k", ls=ls)))
         sel = sorted((r for r in rows if np.isclose(r["M"], M)), key=lambda r: r["alpha"])
         if sel:
             a = np.array([r["alpha"] for r in sel])
@@ -63,9 +59,8 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
             mine.append(Series("DSMC", a, d0 / ref, yerr=err / ref, panel=panel,
                                style=dict(marker="o", color="C0", mfc="none")))
             for order, label in ((1, SONINE1), (2, SONINE2)):
-                if has_order(order):
-                    dev = np.max(np.abs(d0 / ref / d0_ratio(M, a, order) - 1))
-                    res.numbers[f"M={M:g} DSMC max dev vs {label}"] = float(dev)
+                dev = np.max(np.abs(d0 / ref / d0_ratio(M, a, order) - 1))
+                res.numbers[f"M={M:g} DSMC max dev vs {label}"] = float(dev)
         kept = sorted((r for r in stored if np.isclose(r["M"], M)), key=lambda r: r["alpha"])
         if kept:
             mine.append(Series("DSMC, stored long run", np.array([r["alpha"] for r in kept]),
@@ -73,9 +68,8 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
                                yerr=np.array([r["D0_ratio_err"] for r in kept]), panel=panel,
                                style=dict(marker="s", color="C3", ms=4)))
             for order, label in ((1, SONINE1), (2, SONINE2)):
-                if has_order(order):
-                    dev = np.max(np.abs(mine[-1].y / d0_ratio(M, mine[-1].x, order) - 1))
-                    res.numbers[f"M={M:g} stored DSMC max dev vs {label}"] = float(dev)
+                dev = np.max(np.abs(mine[-1].y / d0_ratio(M, mine[-1].x, order) - 1))
+                res.numbers[f"M={M:g} stored DSMC max dev vs {label}"] = float(dev)
         for s in mine:
             draw(ax, s)
         ax.set(xlabel=r"$\alpha = \alpha_0$", ylabel=r"$D_0(\alpha)/D_0(1)$",

@@ -10,8 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import thermal_diffusion_factor
-from ._common import SONINE1, SONINE2, FigureResult, Series, agg_figure, draw, finish, has_order, \
-    note_missing, order_missing
+from ._common import SONINE1, SONINE2, FigureResult, Series, agg_figure, draw, finish, note_missing
 
 CASES = ((0.7, 0.7), (0.5, 0.9))  # (alpha, alpha0): solid, dashed
 OMEGA = (0.5, 5.0)
@@ -30,22 +29,18 @@ def build_fig2(out: Path, budget: str = "fast", progress=None) -> FigureResult:
     res = FigureResult("fig2")
     styles = {CASES[0]: "-", CASES[1]: "--"}
     series = []
-    if has_order(2):
-        for (a, a0), (w, lam) in lambda_curves(2).items():
-            series.append(Series(f"{SONINE2}, alpha = {a:g}, alpha0 = {a0:g}", w, lam,
-                                 style=dict(color="k", ls=styles[(a, a0)])))
-            i = int(np.argmax(lam))
-            s = np.sign(lam)
-            zeros = [float(w[j] - lam[j] * (w[j + 1] - w[j]) / (lam[j + 1] - lam[j]))
-                     for j in np.flatnonzero(s[:-1] * s[1:] < 0)]
-            res.numbers[f"alpha={a:g},alpha0={a0:g}"] = dict(omega_peak=float(w[i]), Lambda_peak=float(lam[i]),
-                                                             zeros=zeros)
-        res.key = "; ".join(f"{k}: peak Lambda {v['Lambda_peak']:+.4f} at omega {v['omega_peak']:.3g}, "
-                            f"zeros at omega {', '.join(f'{z:.3f}' for z in v['zeros'])}"
-                            for k, v in res.numbers.items())
-    else:
-        res.missing.append(order_missing(2))
-        res.key = "second Sonine missing"
+    for (a, a0), (w, lam) in lambda_curves(2).items():
+        series.append(Series(f"{SONINE2}, alpha = {a:g}, alpha0 = {a0:g}", w, lam,
+                             style=dict(color="k", ls=styles[(a, a0)])))
+        i = int(np.argmax(lam))
+        s = np.sign(lam)
+        zeros = [float(w[j] - lam[j] * (w[j + 1] - w[j]) / (lam[j + 1] - lam[j]))
+                 for j in np.flatnonzero(s[:-1] * s[1:] < 0)]
+        res.numbers[f"alpha={a:g},alpha0={a0:g}"] = dict(omega_peak=float(w[i]), Lambda_peak=float(lam[i]),
+                                                         zeros=zeros)
+    res.key = "; ".join(f"{k}: peak Lambda {v['Lambda_peak']:+.4f} at omega {v['omega_peak']:.3g}, "
+                        f"zeros at omega {', '.join(f'{z:.3f}' for z in v['zeros'])}"
+                        for k, v in res.numbers.items())
     for (a, a0), (w, lam) in lambda_curves(1).items():  # the reference: zero identically
         series.append(Series(f"{SONINE1}, alpha = {a:g}, alpha0 = {a0:g} (Lambda = 0, (7.1))", w, lam,
                              style=dict(color="0.6", lw=0.8, ls=styles[(a, a0)])))

@@ -1,13 +1,11 @@
 """DSMC symbols for ``fign2``, ``mu2`` and ``mu15``, from the built-in scenes of granseg.dsmc.
 
-granseg.dsmc is imported lazily and feature-detected: when it (or the scene) is absent the
-figure draws its theory lines and says the DSMC series is missing. ``budget`` picks the
+granseg.dsmc is imported on first use (it compiles kernels). ``budget`` picks the
 statistics: "fast" (the default, a few seconds per point; the whole ``reproduce`` in
 minutes) or "paper" (the paper's dt = 2.5e-4/nu and 2e6 particles per species).
 """
 from __future__ import annotations
 
-import importlib
 import json
 import math
 import re
@@ -33,33 +31,16 @@ def check_budget(budget: str) -> str:
     return budget
 
 
-def _dsmc():
-    """The granseg.dsmc module, or a reason it cannot be used."""
-    try:
-        mod = importlib.import_module("granseg.dsmc")
-    except ImportError as exc:
-        return None, f"DSMC: granseg.dsmc not importable ({exc})"
-    for name in ("simulate", "load_scene", "builtin_names"):
-        if not hasattr(mod, name):
-            return None, f"DSMC: granseg.dsmc has no {name}() yet"
-    return mod, None
-
-
 def points(scene: str, budget: str = "fast", progress=None) -> tuple[list[dict], str | None]:
-    """DSMC points of built-in scene ``scene``: (rows, None), or ([], why they are missing).
+    """(rows, why): DSMC points of built-in scene ``scene`` at ``budget``, one row (FIELDS)
+    per point, and a note naming the DSMC series as missing when there are none (None here;
+    a caller that skips the simulation, as the fast figure tests do, returns one).
 
-    Each row has FIELDS. progress(done, total), if given, is called after every point.
+    progress(done, total), if given, is called after every point.
     """
+    from .. import dsmc as mod
+
     check_budget(budget)
-    mod, why = _dsmc()
-    if mod is None:
-        return [], why
-    try:
-        names = mod.builtin_names()
-    except Exception as exc:  # a half-built package must not take the figure down
-        return [], f"DSMC: cannot list built-in scenes ({exc})"
-    if scene not in names:
-        return [], f"DSMC: no built-in scene {scene!r} (built-ins: {', '.join(names) or 'none'})"
     sc = mod.load_scene(scene)
     pts = list(sc.points())
     rows = []

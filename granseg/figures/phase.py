@@ -1,8 +1,8 @@
 """BNE/RBNE phase diagrams: figures ``fig3``, ``fig4``, ``fig5``, ``fig6`` and ``granseg phase``.
 
 Each figure overlays the Lambda = 0 boundaries of several approximations (from
-:func:`granseg.phase_diagram.phase_diagram`), shades the regions of the most accurate one
-available and labels them by the computed sign of Lambda. The window (the paper does not
+:func:`granseg.phase_boundary.phase_diagram`), shades the regions of the most accurate one
+and labels them by the computed sign of Lambda. The window (the paper does not
 print its axes) is sigma0/sigma in [0.5, 5], m0/m in [0.1, 100] on a log axis.
 """
 from __future__ import annotations
@@ -15,7 +15,7 @@ import numpy as np
 
 from ..phase_boundary import PhaseDiagram, phase_diagram
 from ._common import (SONINE1, SONINE1_NO_DGAMMA, SONINE2, FigureResult, agg_figure, finish,
-                      has_order, note_missing, order_missing, save_png, write_csv)
+                      note_missing, save_png, write_csv)
 
 OMEGA_RANGE = (0.5, 5.0)
 M_RANGE = (0.1, 100.0)
@@ -59,28 +59,14 @@ FIGURES = {
 }
 
 
-def diagrams(name: str, *, grid=GRID, orders=None) -> tuple[dict[str, PhaseDiagram], list[str]]:
-    """{curve name: PhaseDiagram} of figure ``name``, and the curves that are missing.
-
-    orders: the Sonine orders to use (default: those the kernels provide). For ``fig6``
-    without the second Sonine, the first-Sonine analogues are returned under names prefixed
-    "reference: " so the figure is not empty (the missing list still names the second).
-    """
+def diagrams(name: str, *, grid=GRID) -> dict[str, PhaseDiagram]:
+    """{curve name: PhaseDiagram} of figure ``name``."""
     _, params, curves = FIGURES[name]
-    avail = set(orders) if orders is not None else {o for o in (1, 2) if has_order(o)}
-    out, missing = {}, []
+    out = {}
     for c in curves:
         kw = dict(params, alpha=params["alpha"] if c.alpha is None else c.alpha)
-        if c.order in avail:
-            out[c.name] = phase_diagram(3, **kw, **c.kw(), omega_range=OMEGA_RANGE, M_range=M_RANGE,
-                                        grid=grid)
-        else:
-            missing.append(f"{c.name}: " + order_missing(c.order).split(": ", 1)[1])
-            if name == "fig6" and 1 in avail:
-                ref = Curve(c.name, 1, c.dgamma, c.equipartition)
-                out["reference: " + c.name.replace(SONINE2, SONINE1)] = phase_diagram(
-                    3, **kw, **ref.kw(), omega_range=OMEGA_RANGE, M_range=M_RANGE, grid=grid)
-    return out, missing
+        out[c.name] = phase_diagram(3, **kw, **c.kw(), omega_range=OMEGA_RANGE, M_range=M_RANGE, grid=grid)
+    return out
 
 
 def boundary_spread(dias: dict[str, PhaseDiagram], omegas) -> tuple[float, float]:
@@ -98,12 +84,10 @@ def boundary_spread(dias: dict[str, PhaseDiagram], omegas) -> tuple[float, float
 
 
 def _style(name: str, curves) -> dict:
-    """The curve's style; a first-Sonine stand-in ("reference: ...") gets it faded and thin."""
-    ref = name.startswith("reference: ")
-    target = name.removeprefix("reference: ").replace(SONINE1, SONINE2) if ref else name
+    """The style of the curve called ``name`` (black if it is not one of ``curves``)."""
     for c in curves:
-        if c.name == target:
-            return dict(c.style, alpha=0.55, lw=1.0) if ref else dict(c.style)
+        if c.name == name:
+            return dict(c.style)
     return dict(color="k", lw=1.5)
 
 
@@ -156,10 +140,9 @@ def build(name: str, out: Path, budget: str = "fast", progress=None) -> FigureRe
     """Figure fig3, fig4, fig5 or fig6."""
     title, params, curves = FIGURES[name]
     res = FigureResult(name)
-    dias, res.missing = diagrams(name)
+    dias = diagrams(name)
     fig, (ax,) = agg_figure(width=5.4, height=4.9)
-    real = [n for n in dias if not n.startswith("reference")]
-    plot(ax, dias, curves, shade=real[-1] if real else None)
+    plot(ax, dias, curves, shade=list(dias)[-1])
     ax.set_title(title, fontsize=10)
     fig.legend(fontsize=7, loc="outside lower center", ncols=2, frameon=False)
     note_missing(fig, res.missing)
