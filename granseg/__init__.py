@@ -6,13 +6,15 @@ Lambda, evaluated by numba kernels generated from SymPy derivations (derivations
 generated/). SymPy is never imported at run time.
 
     coefficients, thermal_diffusion_factor   theory at given parameters
+    coefficients_and_lambda                  both from one pass of the chain
     phase_diagram                            BNE/RBNE boundary Lambda = 0
     simulate                                 DSMC of the Enskog(-Lorentz) equation for a scene
 """
-from .coefficients import COEFFICIENT_FIELDS, TransportCoefficients, coefficients, thermal_diffusion_factor
+from .coefficients import (COEFFICIENT_FIELDS, TransportCoefficients, coefficients, coefficients_and_lambda,
+                           thermal_diffusion_factor)
 
-__all__ = ["COEFFICIENT_FIELDS", "PhaseDiagram", "TransportCoefficients", "coefficients", "phase_diagram",
-           "simulate", "thermal_diffusion_factor"]
+__all__ = ["COEFFICIENT_FIELDS", "PhaseDiagram", "TransportCoefficients", "coefficients",
+           "coefficients_and_lambda", "phase_diagram", "simulate", "thermal_diffusion_factor"]
 __version__ = "0.1.0"
 
 # Heavier parts load on first use, so that `import granseg` stays fast.

@@ -49,9 +49,7 @@ def test_strong_gravity_limit_is_the_limit_of_finite_gstar():
 def test_one_pass_gives_coefficients_and_lambda():
     # granseg coeffs --gstar runs the chain once: the pair must equal both separate calls,
     # and Lambda must be (4) evaluated on the returned coefficients.
-    from granseg.coefficients import coefficients_and_lambda
-
-    c, lam = coefficients_and_lambda(**POINT, gstar=-0.7, order=2)
+    c, lam = granseg.coefficients_and_lambda(**POINT, gstar=-0.7, order=2)
     assert c.as_dict() == granseg.coefficients(**POINT, order=2).as_dict()
     assert lam == granseg.thermal_diffusion_factor(**POINT, gstar=-0.7, order=2)
     by_4 = (c.beta * c.DT_star - (c.p_star - 0.7) * (c.D0_star + c.D_star)) / (c.beta * c.D0_star)
