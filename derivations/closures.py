@@ -11,8 +11,11 @@ Hard spheres (d = 3), the paper's choice:
     mu0   the chemical potential consistent with (7.3)         (7.4)
 
 Hard disks (d = 2): Henderson's chi and the Jenkins-Mancini chi0 in the tracer limit.
-The paper gives no mu0 for disks, so ``mu0_excess`` is None and the dense D* (which
-needs d(mu0/T)/d phi) is available for disks only at phi = 0.
+The paper gives no mu0 for disks; ``HARD_DISKS.mu0_excess`` is derived in
+``derivations/chemical_potential.py`` from the Jenkins-Mancini binary-mixture contact
+values (whose tracer limits are this chi and chi0) by the virial route: virial pressure
+-> excess free energy at fixed composition -> d/dN0 at N0 -> 0. The same code path
+applied to the BGHLL sphere contact values gives the printed (7.4) exactly.
 """
 from __future__ import annotations
 
@@ -72,10 +75,14 @@ HARD_SPHERES = Closure(
 )
 
 HARD_DISKS = Closure(
-    name="hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0)",
+    name="hard disks: Henderson chi, Jenkins-Mancini chi0 and mu0 (virial route)",
     chi=(1 - sp.Rational(7, 16) * phi) / (1 - phi) ** 2,
     chi0=1 / (1 - phi) + sp.Rational(9, 8) * omega / (1 + omega) * phi / (1 - phi) ** 2,
-    mu0_excess=None,
+    mu0_excess=(  # derivations.chemical_potential.tracer_mu0_excess(2, jenkins_mancini)
+        -_L
+        + omega * (_L / 4 + sp.Rational(9, 4) * phi / (1 - phi))
+        + omega**2 * (-_L / 8 + phi * (7 + 2 * phi) / (8 * (1 - phi) ** 2))
+    ),
     # Random close packing of disks.
     phi_max=0.82,
 )

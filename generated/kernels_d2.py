@@ -2,9 +2,9 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 1d0c0bb076bedd759be94ac07376088ebc606a03ebc56ef09d9de7bd6b675d16
+# sources-sha256: dbf85d2012d3d4663c805372973ce4e4793df90e264a024a2e17bb6f7e566e71
 # Regenerate with:  python -m tools.regenerate
-"""Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0)).
+"""Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 and mu0 (virial route)).
 
 Every function is a numba ``@njit(cache=True)`` scalar kernel except ``evaluate``,
 which loops over flat parameter arrays and runs the whole chain
@@ -19,7 +19,7 @@ D = 2
 #: Sonine orders emitted for this dimension.
 ORDERS = (1, 2,)
 #: Whether the closure provides the intruder chemical potential (needed by D* for phi > 0).
-HAS_MU0 = False
+HAS_MU0 = True
 #: Columns of the array filled by ``evaluate``.
 FIELDS = ("gamma", "dgamma_dphi", "chi", "chi0", "p_star", "beta", "zeta_star", "zeta0_star", "nu_D_star", "D0_star", "D_star", "DT_star", "Lambda", "iterations", )
 
@@ -27,18 +27,22 @@ FIELDS = ("gamma", "dgamma_dphi", "chi", "chi0", "p_star", "beta", "zeta_star", 
 
 @njit(cache=True)
 def closures(phi, omega):
-    """(chi, dchi/dphi, chi0, dchi0/dphi, phi d(mu0/T)/dphi): hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0). (7.2)-(7.4)"""
+    """(chi, dchi/dphi, chi0, dchi0/dphi, phi d(mu0/T)/dphi): hard disks: Henderson chi, Jenkins-Mancini chi0 and mu0 (virial route). (7.2)-(7.4)"""
     t0 = 1 - (7.0/16.0)*phi
-    t1 = 1 - phi
-    t2 = t1**(-2)
-    t3 = t1**(-3)
-    t4 = omega/(omega + 1)
-    t5 = ((9.0/8.0))*t2*t4
-    chi = t0*t2
-    dchi = 2*t0*t3 - (7.0/16.0)*t2
-    chi0 = phi*t5 + 1/t1
-    dchi0 = ((9.0/4.0))*phi*t3*t4 + t2 + t5
-    dmu0 = 0.0
+    t1 = phi - 1
+    t2 = -t1
+    t3 = t2**(-2)
+    t4 = t2**(-3)
+    t5 = omega*phi
+    t6 = 1/(omega + 1)
+    t7 = ((9.0/8.0))*t3*t6
+    t8 = omega**2
+    t9 = phi**2
+    chi = t0*t3
+    dchi = 2*t0*t4 - (7.0/16.0)*t3
+    chi0 = t5*t7 + 1/t2
+    dchi0 = omega*t7 + t3 + ((9.0/4.0))*t4*t5*t6
+    dmu0 = -(1.0/8.0)*phi*(-2*omega*t9 + 16*omega + 9*phi*t8 - 16*phi - 14*t5 + t8*t9 + 8*t8 + 8*t9 + 8)/t1**3
     return (chi, dchi, chi0, dchi0, dmu0)
 
 

@@ -2,7 +2,7 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 1d0c0bb076bedd759be94ac07376088ebc606a03ebc56ef09d9de7bd6b675d16
+# sources-sha256: dbf85d2012d3d4663c805372973ce4e4793df90e264a024a2e17bb6f7e566e71
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 3 (hard spheres: Carnahan-Starling (7.2), BMCSL (7.3), (7.4)).
 

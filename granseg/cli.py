@@ -1,7 +1,7 @@
 """The ``granseg`` command line.
 
     granseg coeffs  --d 3 --M 0.125 --omega 2 --phi 0.2 --alpha 0.5 [--alpha0 A] [--order N] [--gstar G|-inf] [--json]
-    granseg phase   --phi F --alpha A [--gstar G|-inf] [--order N] [...]   (BNE/RBNE boundary)
+    granseg phase   [--d 2|3] --phi F --alpha A [--gstar G|-inf] [--order N] [...]   (BNE/RBNE boundary)
     granseg figure  NAME [--out DIR] [--budget fast|paper]
     granseg reproduce [--out DIR] [--budget fast|paper]                   (every figure)
     granseg simulate SCENE.toml|NAME [...]      (DSMC; see granseg simulate --help)
@@ -31,7 +31,7 @@ def _add_physics(p: argparse.ArgumentParser) -> None:
     p.add_argument("--d", type=int, default=3, help="dimension (2 or 3; default 3)")
     p.add_argument("--M", type=float, required=True, help="mass ratio m0/m > 0")
     p.add_argument("--omega", type=float, required=True, help="size ratio sigma0/sigma > 0")
-    p.add_argument("--phi", type=float, required=True, help="solid fraction, [0, 0.64) for spheres")
+    p.add_argument("--phi", type=float, required=True, help="solid fraction, [0, 0.64) for spheres, [0, 0.82) for disks")
     p.add_argument("--alpha", type=float, required=True, help="gas-gas restitution in (0, 1]")
     p.add_argument("--alpha0", type=float, default=None, help="intruder-gas restitution in (0, 1] (default alpha)")
     p.add_argument("--order", type=int, default=1, help="Sonine order (1 or 2)")

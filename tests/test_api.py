@@ -60,7 +60,7 @@ def test_variants():
     (dict(alpha=0.0), "alpha"), (dict(alpha=1.01), "alpha"), (dict(alpha0=-0.2), "alpha0"),
     (dict(alpha0=1.5), "alpha0"), (dict(phi=0.64), "phi"), (dict(phi=-0.01), "phi"),
     (dict(M=0.0), "M"), (dict(M=-1.0), "M"), (dict(omega=0.0), "omega"), (dict(d=4), "d"),
-    (dict(d=2), "phi"), (dict(order=7), "order"), (dict(M=float("nan")), "M"),
+    (dict(d=2, phi=0.82), "phi"), (dict(order=7), "order"), (dict(M=float("nan")), "M"),
 ])
 def test_bad_input_names_the_parameter(kwargs, name):
     args = dict(POINT, **kwargs)

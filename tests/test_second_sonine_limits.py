@@ -43,7 +43,7 @@ def test_mechanically_equivalent_d3():
 
 
 def test_mechanically_equivalent_d2_thermal_diffusion():
-    """Disks: the closure has no μ0, so only D^T*[2] = 0 (it does not involve dmu0)."""
+    """Disks: D^T*[2] = 0 (D0*[2] = -D*[2], which involves μ0, is in test_chemical_potential.py)."""
     c = ss.coefficients(sp.Integer(2))
     assert sp.simplify(_mechanically_equivalent(c["DT_star"], closures.HARD_DISKS)) == 0
 
@@ -306,6 +306,6 @@ def test_collisional_parts_of_Y1_Y2_share_one_factor(d_):
     factor = dmu0 / (chi0 * ((1 + omega) / 2) ** d_ * sp.pi ** (d_ / 2) / sp.gamma(d_ / 2 + 1))
     assert sp.simplify(y1 / r0 - factor) == 0
     assert sp.simplify(y2 / r1 - factor) == 0
-    if d_ == 3:  # χ0 n σ12^3 (4π/3) = χ0 (1+ω)^3 φ; with (7.3), (7.4) the factor -> 1 at φ -> 0
-        cl = closures.HARD_SPHERES
-        assert sp.simplify(sp.limit(cl.dmu0 / (cl.chi0 * (1 + omega) ** 3 * phi), phi, 0)) == 1
+    if d_ in (2, 3):  # χ0 n σ12^d π^(d/2)/Γ(d/2+1) = χ0 (1+ω)^d φ; with the closures
+        cl = closures.CLOSURES[int(d_)]  # ((7.3), (7.4); disks: derived μ0) the factor -> 1
+        assert sp.simplify(sp.limit(cl.dmu0 / (cl.chi0 * (1 + omega) ** d_ * phi), phi, 0)) == 1

@@ -1,7 +1,7 @@
 """CLI subcommands ``figure``, ``phase`` and ``reproduce`` (plugged into granseg.cli).
 
     granseg figure NAME [--out DIR] [--budget fast|paper]
-    granseg phase --phi F --alpha A [--alpha0 A0] [--gstar G|-inf] [--order N]
+    granseg phase [--d 2|3] --phi F --alpha A [--alpha0 A0] [--gstar G|-inf] [--order N]
                   [--no-dgamma] [--equipartition] [--out DIR]
     granseg reproduce [--out DIR] [--budget fast|paper]
 
@@ -33,7 +33,9 @@ def add_parser(sub) -> None:
     f.set_defaults(func=_figure)
 
     p = sub.add_parser("phase", help="a BNE/RBNE phase diagram Lambda = 0 in the (sigma0/sigma, m0/m) plane")
-    p.add_argument("--phi", type=float, required=True, help="solid fraction, [0, 0.64)")
+    p.add_argument("--d", type=int, default=3, help="dimension (2 or 3; default 3)")
+    p.add_argument("--phi", type=float, required=True,
+                   help="solid fraction, [0, 0.64) for spheres, [0, 0.82) for disks")
     p.add_argument("--alpha", type=float, required=True, help="gas-gas restitution in (0, 1]")
     p.add_argument("--alpha0", type=float, default=None, help="intruder-gas restitution (default alpha)")
     p.add_argument("--gstar", type=_gstar, default=0.0, help="reduced gravity g* <= 0, or -inf (default 0)")
@@ -68,7 +70,7 @@ def _figure(args: argparse.Namespace) -> int:
 def _phase(args: argparse.Namespace) -> int:
     from .phase import build_phase
 
-    pd, png, csv = build_phase(Path(args.out), phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
+    pd, png, csv = build_phase(Path(args.out), d=args.d, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
                                gstar=args.gstar, order=args.order, dgamma=not args.no_dgamma,
                                equipartition=args.equipartition)
     print(f"{png}\n{csv}\n{pd.describe()}")

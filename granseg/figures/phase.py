@@ -143,9 +143,9 @@ PHASE_COLUMNS = ("series", "branch", "omega", "M", "refined", "above")
 _REFINED_NOTE = "refined: 1 = brentq in M at fixed omega (|dM| <= 1e-9), 2 = in omega at fixed M (turning point), 0 = contour estimate"
 
 
-def _header(name: str, params: dict, dias: dict[str, PhaseDiagram]) -> list[str]:
+def _header(name: str, params: dict, dias: dict[str, PhaseDiagram], d: int = 3) -> list[str]:
     lines = [f"figure {name}: Lambda = 0 boundaries in the (omega = sigma0/sigma, M = m0/m) plane; "
-             f"d=3, alpha0=alpha, " + ", ".join(f"{k}={v:g}" for k, v in params.items()),
+             f"d={d}, alpha0=alpha, " + ", ".join(f"{k}={v:g}" for k, v in params.items()),
              "columns: series, branch, omega, M, refined, above (region label just above the branch)",
              _REFINED_NOTE]
     lines += [f"{n}: {pd.describe()}; region fractions {pd.region_fractions()}" for n, pd in dias.items()]
@@ -201,13 +201,13 @@ def build_fig6(out, budget="fast", progress=None):
 
 def build_phase(out: Path, *, phi: float, alpha: float, alpha0=None, gstar: float = 0.0,
                 order: int = 1, dgamma: bool = True, equipartition: bool = False,
-                grid=GRID) -> tuple[PhaseDiagram, Path, Path]:
-    """``granseg phase``: one diagram, PNG + CSV named by its parameters."""
-    pd = phase_diagram(3, phi, alpha, alpha0, gstar, order, dgamma=dgamma, equipartition=equipartition,
+                grid=GRID, d: int = 3) -> tuple[PhaseDiagram, Path, Path]:
+    """``granseg phase``: one diagram, PNG + CSV named by its parameters (d = 2: "_d2" in the name)."""
+    pd = phase_diagram(d, phi, alpha, alpha0, gstar, order, dgamma=dgamma, equipartition=equipartition,
                        omega_range=OMEGA_RANGE, M_range=M_RANGE, grid=grid)
     s = pd.settings
     g = "-inf" if math.isinf(s["gstar"]) else f"{s['gstar']:g}"
-    stem = (f"phase_phi{s['phi']:g}_alpha{s['alpha']:g}_alpha0{s['alpha0']:g}_g{g}_order{order}"
+    stem = (f"phase{'' if d == 3 else f'_d{d}'}_phi{s['phi']:g}_alpha{s['alpha']:g}_alpha0{s['alpha0']:g}_g{g}_order{order}"
             f"{'' if dgamma else '_nodgamma'}{'_equipartition' if equipartition else ''}")
     label = {1: SONINE1, 2: SONINE2}.get(order, f"Sonine {order}")
     if not dgamma:
@@ -217,7 +217,7 @@ def build_phase(out: Path, *, phi: float, alpha: float, alpha0=None, gstar: floa
     dias = {label: pd}
     fig, (ax,) = agg_figure(width=5.4, height=4.9)
     plot(ax, dias)
-    ax.set_title(fr"$\phi = {s['phi']:g}$, $\alpha = {s['alpha']:g}$, $\alpha_0 = {s['alpha0']:g}$, "
+    ax.set_title(("" if d == 3 else f"d = {d}, ") + fr"$\phi = {s['phi']:g}$, $\alpha = {s['alpha']:g}$, $\alpha_0 = {s['alpha0']:g}$, "
                  fr"$g^* = {g}$", fontsize=10)
     fig.legend(fontsize=7, loc="outside lower center", ncols=2, frameon=False)
     if pd.empty:
@@ -225,5 +225,5 @@ def build_phase(out: Path, *, phi: float, alpha: float, alpha0=None, gstar: floa
     out.mkdir(parents=True, exist_ok=True)
     png = save_png(fig, out / f"{stem}.png")
     params = dict(phi=s["phi"], alpha=s["alpha"], alpha0=s["alpha0"], gstar=s["gstar"], order=order)
-    csv = write_csv(out / f"{stem}.csv", PHASE_COLUMNS, phase_rows(dias), _header("phase", params, dias))
+    csv = write_csv(out / f"{stem}.csv", PHASE_COLUMNS, phase_rows(dias), _header("phase", params, dias, d))
     return pd, png, csv
