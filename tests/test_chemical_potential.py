@@ -93,9 +93,9 @@ def _mechanically_equivalent(expr, cl):
 @pytest.mark.parametrize("module", [first_sonine, second_sonine], ids=["order1", "order2"])
 def test_mechanically_equivalent_disks(module):
     """d = 2 with the disk closures: D^T* = 0 and D0* = -D* identically in phi and alpha."""
-    c = module.coefficients(sp.Integer(2))
-    assert sp.simplify(_mechanically_equivalent(c["DT_star"], HD)) == 0
-    assert sp.simplify(_mechanically_equivalent(c["D0_star"] + c["D_star"], HD)) == 0
+    c = module.coefficients(sp.Integer(2))  # rational in phi, alpha: cancel decides zero
+    assert sp.cancel(sp.together(_mechanically_equivalent(c["DT_star"], HD))) == 0
+    assert sp.cancel(sp.together(_mechanically_equivalent(c["D0_star"] + c["D_star"], HD))) == 0
     assert _mechanically_equivalent(c["D0_star"], HD).subs({phi: 0.4, alpha: 0.5}) > 0
 
 
