@@ -86,7 +86,7 @@ def coefficients(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None, 
                  *, dgamma: bool = True, equipartition: bool = False) -> TransportCoefficients:
     """Temperature ratio and diffusion coefficients D0*, D*, D^T* of the intruder.
 
-    d: 2 or 3; M = m0/m > 0; omega = sigma0/sigma > 0; phi in [0, 0.64) for spheres;
+    d: 2 or 3; M = m0/m > 0; omega = sigma0/sigma > 0; phi in [0, 0.64) for spheres, [0, 0.82) for disks;
     alpha, alpha0 in (0, 1] (alpha0 defaults to alpha); order: Sonine order (1 or 2).
     dgamma=False drops d gamma/d phi from D* (the criterion of the paper's Ref. [G08]);
     equipartition=True imposes T0 = T. Arrays broadcast against each other.
