@@ -1,7 +1,7 @@
 """The ``granseg`` command line, and the theory subcommands.
 
     granseg coeffs  --d 3 --M 0.125 --omega 2 --phi 0.2 --alpha 0.5 [--alpha0 A] [--order N] [--gstar G|-inf] [--json]
-    granseg phase   --phi F --alpha A [--gstar G|-inf] [--order N] [...]   (BNE/RBNE boundary)
+    granseg phase   [--d 2|3] --phi F --alpha A [--gstar G|-inf] [--order N] [...]   (BNE/RBNE boundary)
         here (theory: granseg.chain, granseg.phase_boundary)
     granseg figure  NAME [--out DIR] [--budget fast|paper]
     granseg reproduce [--out DIR] [--budget fast|paper]                   (every figure)
@@ -34,7 +34,7 @@ def _add_physics(p: argparse.ArgumentParser) -> None:
     p.add_argument("--d", type=int, default=3, help="dimension (2 or 3; default 3)")
     p.add_argument("--M", type=float, required=True, help="mass ratio m0/m > 0")
     p.add_argument("--omega", type=float, required=True, help="size ratio sigma0/sigma > 0")
-    p.add_argument("--phi", type=float, required=True, help="solid fraction, [0, 0.64) for spheres")
+    p.add_argument("--phi", type=float, required=True, help="solid fraction, [0, 0.64) for spheres, [0, 0.82) for disks")
     p.add_argument("--alpha", type=float, required=True, help="gas-gas restitution in (0, 1]")
     p.add_argument("--alpha0", type=float, default=None, help="intruder-gas restitution in (0, 1] (default alpha)")
     p.add_argument("--order", type=int, default=1, help="Sonine order (1 or 2)")
@@ -65,7 +65,9 @@ def _coeffs(args: argparse.Namespace) -> int:
 
 def _add_phase(sub) -> None:
     p = sub.add_parser("phase", help="a BNE/RBNE phase diagram Lambda = 0 in the (sigma0/sigma, m0/m) plane")
-    p.add_argument("--phi", type=float, required=True, help="solid fraction, [0, 0.64)")
+    p.add_argument("--d", type=int, default=3, help="dimension (2 or 3; default 3)")
+    p.add_argument("--phi", type=float, required=True,
+                   help="solid fraction, [0, 0.64) for spheres, [0, 0.82) for disks")
     p.add_argument("--alpha", type=float, required=True, help="gas-gas restitution in (0, 1]")
     p.add_argument("--alpha0", type=float, default=None, help="intruder-gas restitution (default alpha)")
     p.add_argument("--gstar", type=_gstar, default=0.0, help="reduced gravity g* <= 0, or -inf (default 0)")
@@ -81,7 +83,7 @@ def _phase(args: argparse.Namespace) -> int:
     """Draw the diagram (PNG + CSV) and print the boundary at a few omega."""
     from .figures.phase import build_phase
 
-    pd, png, csv = build_phase(Path(args.out), phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
+    pd, png, csv = build_phase(Path(args.out), d=args.d, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
                                gstar=args.gstar, order=args.order, dgamma=not args.no_dgamma,
                                equipartition=args.equipartition)
     print(f"{png}\n{csv}\n{pd.describe()}")
