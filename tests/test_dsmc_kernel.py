@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 
 from granseg.dsmc import load_scene, simulate
-from granseg.dsmc.kernels import load, render, spec_for
-from granseg.dsmc.simulate import initial_state, setup
+from granseg.dsmc.kernels import load, load_sampler, render, spec_for
+from granseg.dsmc.layout import COUNTS
+from granseg.dsmc.setup import initial_state, setup, velocities
 
 
 def scene(**kw):
@@ -60,18 +61,18 @@ def test_elastic_free_gas_conserves_energy_and_momentum_to_rounding(d):
                effects={"thermostat": False})
     su = setup(sc)
     st0 = initial_state(sc, su)
-    v, v0 = st0["gas"][:, :d], st0["intr"][:, :d]
+    v, v0 = velocities(st0, d)
     e0, p0 = np.einsum("ij,ij", v, v), v.sum(axis=0)
     e00 = 0.5 * su.M * np.einsum("ij,ij", v0, v0)
     st = _run_kernel(sc, 8000)  # 2/nu: several collisions per particle
-    assert st["counts"][1] > 2 * 2000
-    v, v0 = st["gas"][:, :d], st["intr"][:, :d]
+    assert st["counts"][COUNTS.coll_gg] > 2 * 2000
+    v, v0 = velocities(st, d)
     e1 = np.einsum("ij,ij", v, v)
     assert abs(e1 / e0 - 1) < 1e-12
     assert np.abs(v.sum(axis=0) - p0).max() < 1e-11
     # alpha0 = 1: intruder-gas collisions conserve energy in the elastic equilibrium on average
     e01 = 0.5 * su.M * np.einsum("ij,ij", v0, v0)
-    assert st["counts"][3] > 1000 and abs(e01 / e00 - 1) < 0.2
+    assert st["counts"][COUNTS.coll_ig] > 1000 and abs(e01 / e00 - 1) < 0.2
 
 
 @pytest.mark.parametrize("d, phi", [(3, 0.3), (2, 0.4)])
@@ -107,8 +108,7 @@ def test_collision_frequencies_match_the_exact_enskog_values(d, phi):
 
 
 def test_ziggurat_normals_are_standard_normal():
-    k = load(spec_for(scene()))
-    z = k.draw_normals(np.array([1, 2, 3, 4], dtype=np.uint64), 1_000_000)
+    z = load_sampler().draw_normals(np.array([1, 2, 3, 4], dtype=np.uint64), 1_000_000)
     n = z.size
     assert abs(z.mean()) < 5 / math.sqrt(n)
     assert abs(z.var() - 1) < 5 * math.sqrt(2 / n)

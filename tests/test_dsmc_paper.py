@@ -28,7 +28,7 @@ def theory(M, alpha):
 
 
 def test_shipped_points_meet_the_error_budget_and_theory():
-    """Error bars <= 1.5 % (the issue's budget); gamma within 3 sigma + 1.5 % of (n4.1)
+    """Error bars <= 1.5 % (the error budget of docs/DSMC.md); gamma within 3 sigma + 1.5 % of (n4.1)
     (allowance justified in test_dsmc_physics); D0* at least the first Sonine value minus
     3 sigma for light intruders (the Sonine series converges from below).
 
@@ -69,7 +69,7 @@ def test_stored_theory_columns_equal_the_recomputed_theory():
 @pytest.mark.slow
 @pytest.mark.parametrize("M", [0.125, 2.0])
 def test_full_statistics_D0_ratio_agrees_with_second_sonine(M):
-    """THEORY.md §3 check 5: D0(0.5)/D0(1) from DSMC agrees with the second Sonine within a
+    """D0(0.5)/D0(1) from DSMC agrees with the second Sonine within a
     few per cent (here 3 %, plus 3 sigma)."""
     try:
         s2 = [granseg.coefficients(d=3, M=M, omega=2.0, phi=0.2, alpha=a, order=2).D0_star

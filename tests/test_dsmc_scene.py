@@ -7,7 +7,8 @@ import pytest
 
 import granseg
 from granseg.dsmc import builtin_names, campaign, cli, load_scene, run_campaign
-from granseg.dsmc.scene import LIMITS, parse_value
+from granseg.dsmc.scene import parse_value
+from granseg.parameters import M_RANGE, OMEGA_RANGE
 
 
 def base(**system):
@@ -17,8 +18,8 @@ def base(**system):
 @pytest.mark.parametrize("key, value, allowed", [
     ("alpha", 0.0, r"\(0, 1\]"), ("alpha", 1.2, r"\(0, 1\]"), ("alpha0", -0.1, r"\(0, 1\]"),
     ("phi", 0.64, r"\[0, 0.64\)"), ("phi", -0.1, r"\[0, 0.64\)"),
-    ("M", 0.0, r"a finite number in \[1e-06, 1e\+06\]"),
-    ("omega", -1.0, r"a finite number in \[0.001, 1000\]"), ("d", 4, "2 or 3"),
+    ("M", 0.0, r"a finite number in \[1e-12, 1e\+12\]"),
+    ("omega", -1.0, r"a finite number in \[0.0001, 10000\]"), ("d", 4, "2 or 3"),
 ])
 def test_out_of_range_names_key_and_range(key, value, allowed):
     with pytest.raises(ValueError, match=rf"system\.{key} = .*allowed: {allowed}"):
@@ -85,7 +86,7 @@ def test_set_inf_from_the_command_line_syntax_is_rejected():
     assert parse_value("inf") == math.inf
     with pytest.raises(ValueError, match=r"budget\.duration = inf .*finite"):
         load_scene("mu2", {"budget.duration": parse_value("inf")})
-    with pytest.raises(ValueError, match=r"system\.M = inf .*finite number in \[1e-06, 1e\+06\]"):
+    with pytest.raises(ValueError, match=r"system\.M = inf .*finite number in \[1e-12, 1e\+12\]"):
         load_scene("mu2", {"system.M": parse_value("inf")})
     with pytest.raises(ValueError, match=r"system\.M = .*finite"):  # an int beyond float
         load_scene(base(M=10 ** 400))
@@ -93,8 +94,8 @@ def test_set_inf_from_the_command_line_syntax_is_rejected():
 
 # -- upper limits ----------------------------------------------------------------------------------
 @pytest.mark.parametrize("key, value, allowed", [
-    ("system.M", 1e7, r"\[1e-06, 1e\+06\]"), ("system.M", 1e-7, r"\[1e-06, 1e\+06\]"),
-    ("system.omega", 1e4, r"\[0.001, 1000\]"), ("system.omega", 1e-4, r"\[0.001, 1000\]"),
+    ("system.M", 1e13, r"\[1e-12, 1e\+12\]"), ("system.M", 1e-13, r"\[1e-12, 1e\+12\]"),
+    ("system.omega", 2e4, r"\[0.0001, 10000\]"), ("system.omega", 5e-5, r"\[0.0001, 10000\]"),
     ("budget.particles", 10 ** 11, r"<= 5e\+07 per species \(each takes 32 B of state"),
     ("budget.intruders", 60_000_000, r"<= 5e\+07 per species \(each takes 64 B of state"),
     ("budget.duration", 3.6e8, r"\(budget.equilibration \+ budget.duration\) / budget.dt "
@@ -109,11 +110,12 @@ def test_upper_limits_name_the_key_and_range(key, value, allowed):
 
 def test_limits_admit_the_paper_budget_and_the_window_edges():
     """The limits leave room for the paper's 2e6 particles; the M and omega window is the one
-    in which the theory solver returns finite coefficients (both Sonine orders)."""
+    in which the theory solver returns finite coefficients (both Sonine orders): the one
+    window of granseg.parameters, which the scene takes instead of a second definition."""
     load_scene(base(), {"budget.particles": 2_000_000, "budget.intruders": 2_000_000,
                         "budget.duration": 1000.0})
-    for M in (LIMITS["M_min"], LIMITS["M_max"]):
-        for om in (LIMITS["omega_min"], LIMITS["omega_max"]):
+    for M in M_RANGE:
+        for om in OMEGA_RANGE:
             load_scene(base(M=M, omega=om, alpha=0.5))
             for order in (1, 2):
                 c = granseg.coefficients(d=3, M=M, omega=om, phi=0.2, alpha=0.5, order=order)
@@ -171,7 +173,7 @@ def test_cli_memory_error(tmp_path, capsys, monkeypatch):
     def oom(*args, **kwargs):
         raise MemoryError()
 
-    monkeypatch.setattr(importlib.import_module("granseg.dsmc.simulate"), "simulate", oom)
+    monkeypatch.setattr(importlib.import_module("granseg.dsmc.run"), "simulate", oom)
     err = _one_line_exit_2(["simulate", "mu2", "--set", "sweep.M=[2.0]", "--set",
                             "sweep.alpha=[0.9]", "--out", str(tmp_path)], capsys)
     assert "out of memory" in err and "budget.particles" in err

@@ -1,6 +1,6 @@
 """Benchmark: collisions per second per core, specialized numba kernel vs NumPy baseline.
 
-    python tools/bench_dsmc.py [--particles N] [--seconds S]
+    python -m tools.bench_dsmc [--particles N] [--seconds S]
 
 For each scene (the paper's heated dense point with D0 observed, and an elastic free gas
 without thermostat) both implementations run the same scene in this process, one core,
@@ -17,15 +17,13 @@ import tempfile
 import time
 from pathlib import Path
 
+from granseg.dsmc.kernels import load, spec_for
+from granseg.dsmc.layout import COUNTS
+from granseg.dsmc.scene import load_scene
+from granseg.dsmc.setup import initial_state, setup
+from tools import dsmc_baseline_numpy
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tools"))
-
-import dsmc_baseline_numpy  # noqa: E402
-
-from granseg.dsmc.kernels import load, spec_for  # noqa: E402
-from granseg.dsmc.scene import load_scene  # noqa: E402
-from granseg.dsmc.simulate import initial_state, setup  # noqa: E402
 
 
 def scenes(n: int) -> dict[str, dict]:
@@ -52,12 +50,13 @@ def kernel_rate(scene: dict, seconds: float) -> float:
     args = lambda: (st["gas"], st["intr"], st["rng"], st["carry"], st["counts"],  # noqa: E731
                     su.params)
     step = k.advance(400, 0, *args())  # compile/warm up, reach the majorants
-    c0 = int(st["counts"][1] + st["counts"][3])
+    coll = lambda: int(st["counts"][COUNTS.coll_gg] + st["counts"][COUNTS.coll_ig])  # noqa: E731
+    c0 = coll()
     n, t0 = 2000, time.process_time()
     while time.process_time() - t0 < seconds:
         step = k.advance(n, step, *args())
     el = time.process_time() - t0
-    return (int(st["counts"][1] + st["counts"][3]) - c0) / el
+    return (coll() - c0) / el
 
 
 def baseline_rate(scene: dict, seconds: float) -> float:

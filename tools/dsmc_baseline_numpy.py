@@ -10,17 +10,14 @@ kernel does not do). Same units, parameters and initial state as granseg.dsmc.
 from __future__ import annotations
 
 import math
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from granseg.dsmc.kernels import spec_for  # noqa: E402
-from granseg.dsmc.scene import load_scene  # noqa: E402
-from granseg.dsmc.simulate import initial_state, setup  # noqa: E402
+from granseg.dsmc.kernels import spec_for
+from granseg.dsmc.layout import CARRY, PARAMS
+from granseg.dsmc.scene import load_scene
+from granseg.dsmc.setup import initial_state, setup, velocities
 
 
 def _directions(rng: np.random.Generator, gvec: np.ndarray, gn: np.ndarray) -> np.ndarray:
@@ -42,12 +39,13 @@ def run(scene, n_steps: int, seed: int = 0) -> tuple[int, float]:
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
     d = su.d
-    v, v0 = st["gas"][:, :d].copy(), st["intr"][:, :d].copy()
+    v, v0 = (x.copy() for x in velocities(st, d))
     r0 = np.zeros_like(v0)
-    dt, s2, cgg, cig, alpha, alpha0, mu, chi, chi0 = su.params
+    dt, s2, cgg, cig, alpha, alpha0, mu, chi, chi0 = (su.params[getattr(PARAMS, k)] for k in (
+        "dt", "s2", "cgg", "cig", "alpha", "alpha0", "mu", "chi", "chi0"))
     if not spec.dense:
         chi = chi0 = 1.0
-    gmax, gmax0 = st["carry"][2], st["carry"][3]
+    gmax, gmax0 = st["carry"][CARRY.gmax], st["carry"][CARRY.gmax0]
     rem_gg = rem_ig = 0.0
     sd = math.sqrt(s2)
     rng = np.random.default_rng(seed)

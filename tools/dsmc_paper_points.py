@@ -1,6 +1,6 @@
 """DSMC data for the paper's comparison figures: gamma(alpha) and D0*(alpha)/D0*(1).
 
-    python tools/dsmc_paper_points.py [--runs DIR] [--data DIR] [--resume] [--extra]
+    python -m tools.dsmc_paper_points [--runs DIR] [--data DIR] [--resume] [--extra]
 
 (d, omega, phi) = (3, 2, 0.2), alpha = alpha0 in {1, 0.9, 0.7, 0.5}, M in {1/8, 2}
 (figs fign2, mu2); --extra adds M in {1/5, 1/2} (fig mu15). One process, points in
@@ -20,10 +20,9 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+from granseg.dsmc import load_scene, simulate
 
-from granseg.dsmc import load_scene, simulate  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 ALPHAS = (1.0, 0.9, 0.7, 0.5)
 MAIN_M = (0.125, 2.0)

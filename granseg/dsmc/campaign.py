@@ -14,7 +14,8 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from .scene import Scene, load_scene
-from .simulate import Result, simulate
+from .run import simulate
+from .statistics import Result
 
 #: Seconds to wait for a Dask scheduler before giving up with an OSError.
 SCHEDULER_CONNECT_TIMEOUT = 5.0
@@ -31,7 +32,8 @@ def check_workers(workers: Any) -> None:
 
 def expand(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]",
            overrides: Mapping[str, Any] | None = None) -> list[Scene]:
-    """All single-point scenes of `scenes` (one scene or a list of them)."""
+    """All single-point Scenes of `scenes` (one scene or a list of them): the edge where
+    paths, names and dicts become Scenes, each validated once."""
     if isinstance(scenes, (Scene, str, Path, Mapping)):
         scenes = [scenes]
     out: list[Scene] = []
@@ -40,8 +42,8 @@ def expand(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]",
     return out
 
 
-def _run_point(raw: dict[str, Any], out: str | None, resume: bool) -> Result:
-    return simulate(raw, out=out, resume=resume, progress=False)
+def _run_point(scene: Scene, out: str | None, resume: bool) -> Result:
+    return simulate(scene, out=out, resume=resume, progress=False)
 
 
 def run_campaign(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]", *,
@@ -56,16 +58,15 @@ def run_campaign(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]
     """
     check_workers(workers)
     points = expand(scenes, overrides)
-    payloads = [p.to_dict() for p in points]
     out_s = None if out is None else str(out)
     if scheduler is not None:
-        return _run_dask(payloads, scheduler, out_s, resume)
+        return _run_dask(points, scheduler, out_s, resume)
     n = workers or min(len(points), os.cpu_count() or 1)
     if n <= 1 or len(points) == 1:
-        return [simulate(p, out=out_s, resume=resume, progress=progress) for p in payloads]
+        return [simulate(p, out=out_s, resume=resume, progress=progress) for p in points]
     ctx = multiprocessing.get_context("spawn")  # no fork of a process holding LLVM/threads
     with cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx) as pool:
-        futs = [pool.submit(_run_point, p, out_s, resume) for p in payloads]
+        futs = [pool.submit(_run_point, p, out_s, resume) for p in points]
         _progress(futs, progress)
         return [f.result() for f in futs]
 
@@ -81,14 +82,14 @@ def _progress(futs: Iterable[cf.Future], enabled: bool) -> None:
         pass
 
 
-def _run_dask(payloads: list[dict[str, Any]], scheduler: Any, out: str | None,
+def _run_dask(points: list[Scene], scheduler: Any, out: str | None,
               resume: bool) -> list[Result]:
     from distributed import Client
 
     client = scheduler if isinstance(scheduler, Client) else \
         Client(scheduler, timeout=SCHEDULER_CONNECT_TIMEOUT)
     try:
-        futs = client.map(_run_point, payloads, out=out, resume=resume, pure=False)
+        futs = client.map(_run_point, points, out=out, resume=resume, pure=False)
         return client.gather(futs)
     finally:
         if client is not scheduler:

@@ -71,7 +71,7 @@ def _one_line(exc: BaseException) -> str:
 def run(args: argparse.Namespace) -> int:
     """Execute ``simulate``; returns the exit code (2 on bad input or an OS error)."""
     from .campaign import check_workers, expand, run_campaign
-    from .simulate import simulate
+    from .run import simulate
 
     try:
         check_workers(args.workers)

@@ -1,11 +1,16 @@
 """Specialized DSMC kernels: render the jinja2 template for the operators a scene needs.
 
-The scene decides which operators exist (``operators_for``); the template emits a module
+The scene decides which operators exist (:func:`spec_for`); the template emits a module
 containing only those (no thermostat code for free cooling, no streaming unless D0 is
 observed, no chi factor when dilute, no intruder loop without intruders, no energy tally
 without the cooling-rate observable). The rendered source is written once, under a name
 that is the hash of its text, to ``$GRANSEG_CACHE`` (default ``~/.cache/granseg``) and
 imported from there, so numba's ``cache=True`` reuses the machine code across processes.
+
+Templates: ``kernel.py.j2`` assembles the entry points from one fragment per operator
+(``rng.j2``, ``thermostat.j2``, ``streaming.j2``, ``collide.j2``); slot indices come from
+:mod:`granseg.dsmc.layout`. ``sampler.py.j2`` renders the random number generators alone,
+for tests of their distributions.
 """
 from __future__ import annotations
 
@@ -20,6 +25,7 @@ from types import ModuleType
 
 import jinja2
 
+from . import layout
 from .scene import Scene
 
 _TEMPLATES = Path(__file__).with_name("templates")
@@ -74,15 +80,19 @@ def spec_for(scene: Scene) -> KernelSpec:
     )
 
 
-def render(spec: KernelSpec) -> str:
-    """The kernel module's source for this spec."""
-    env = jinja2.Environment(
+def _environment() -> jinja2.Environment:
+    return jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(_TEMPLATES)),
         trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
         undefined=jinja2.StrictUndefined,
     )
-    return env.get_template("kernel.py.j2").render(
-        key=spec.key, operators=spec.operators, **spec.__dict__)
+
+
+def render(spec: KernelSpec) -> str:
+    """The kernel module's source for this spec."""
+    return _environment().get_template("kernel.py.j2").render(
+        key=spec.key, operators=spec.operators, **spec.__dict__,
+        **layout.template_context(spec.d))
 
 
 def cache_dir() -> Path:
@@ -99,14 +109,22 @@ def load(spec: KernelSpec) -> ModuleType:
 
     A process renders each spec once: later edits of the template do not reach a running
     process (whose driver may not match them)."""
-    if spec in _BY_SPEC:
-        return _BY_SPEC[spec]
-    source = render(spec)
+    if spec not in _BY_SPEC:
+        _BY_SPEC[spec] = _import(render(spec))
+    return _BY_SPEC[spec]
+
+
+def load_sampler() -> ModuleType:
+    """The kernels' random number generators on their own (``draw_normals``), for tests."""
+    return _import(_environment().get_template("sampler.py.j2").render())
+
+
+def _import(source: str) -> ModuleType:
+    """Import `source` as a module named after its hash, written once to cache_dir()."""
     digest = hashlib.sha256(source.encode()).hexdigest()[:16]
     modname = f"granseg_dsmc_kernel_{digest}"
     with _LOCK:
         if modname in _LOADED:
-            _BY_SPEC[spec] = _LOADED[modname]
             return _LOADED[modname]
         path = cache_dir() / f"{modname}.py"
         if not path.exists() or path.read_text() != source:
@@ -117,7 +135,5 @@ def load(spec: KernelSpec) -> ModuleType:
         module = importlib.util.module_from_spec(spec_)
         sys.modules[modname] = module
         spec_.loader.exec_module(module)
-        module.SOURCE_PATH = str(path)
         _LOADED[modname] = module
-        _BY_SPEC[spec] = module
         return module

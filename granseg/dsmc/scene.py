@@ -25,7 +25,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Iterator, Mapping
 
-from .closures import PHI_MAX
+from ..parameters import M_RANGE, OMEGA_RANGE, PHI_MAX
 
 #: Defaults of every section; a key absent here is unknown.
 DEFAULTS: dict[str, dict[str, Any]] = {
@@ -44,7 +44,8 @@ DEFAULTS: dict[str, dict[str, Any]] = {
 TOP_LEVEL = {"name", "description", "sweep"} | set(DEFAULTS)
 SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
 
-#: Upper limits of the run size and the parameter window (see :func:`_validate_point`).
+#: Upper limits of the run size (see :func:`_validate_point`); the parameter window
+#: (phi, M, omega) is the theory's, granseg.parameters.PHI_MAX, M_RANGE and OMEGA_RANGE.
 LIMITS: dict[str, float] = {
     # per species; state rows are float64: a gas particle holds d + 1 numbers (32 B for d = 3),
     # an intruder 2 d + 2 (64 B), so 5e7 of each is ~1.6 GB + 3.2 GB before temporaries
@@ -53,10 +54,10 @@ LIMITS: dict[str, float] = {
     "steps": 1e10,
     # (equilibration + duration) / sample_every: samples kept in memory and in timeseries.csv
     "samples": 1e7,
-    # the window in which the theory solver (granseg.coefficients) and the DSMC's Gaussian
-    # closures (closures.gamma_gaussian) are checked to return finite values
-    "M_min": 1e-6, "M_max": 1e6, "omega_min": 1e-3, "omega_max": 1e3,
 }
+#: The window of M and omega: where the theory the thermostat strength and the initial
+#: intruder temperature come from is tested finite.
+WINDOW = {"M": M_RANGE, "omega": OMEGA_RANGE}
 #: Bytes of state per particle (float64 rows of simulate.initial_state), for the messages.
 STATE_BYTES = {"particles": lambda d: 8 * (d + 1), "intruders": lambda d: 8 * (2 * d + 2)}
 
@@ -71,11 +72,9 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
     sy, b, ob = s["system"], s["budget"], s["observables"]
     _check(sy["d"] in (2, 3) and not isinstance(sy["d"], bool), "system.d", "2 or 3", sy["d"])
     d = sy["d"]
-    for k in ("M", "omega"):
-        lo, hi = LIMITS[f"{k}_min"], LIMITS[f"{k}_max"]
+    for k, (lo, hi) in WINDOW.items():
         _check(_is_finite(sy[k]) and lo <= sy[k] <= hi, f"system.{k}",
-               f"a finite number in [{lo:g}, {hi:g}] (the range the theory solver handles)",
-               sy[k])
+               f"a finite number in [{lo:g}, {hi:g}] (the range the theory handles)", sy[k])
     pm = PHI_MAX[d]
     _check(_is_finite(sy["phi"]) and 0 <= sy["phi"] < pm, "system.phi",
            f"[0, {pm}) for d = {d}", sy["phi"])
@@ -184,21 +183,21 @@ class Scene:
         """The single-point scenes of a sweep (cartesian product, first key slowest).
 
         Each point gets its own seed, base_seed * 1000 + index, unless the sweep is over seed.
+        The points are built as Scenes directly: :func:`from_dict` validated every one of
+        them already.
         """
         if not self.sweep:
             yield self
             return
         keys = list(self.sweep)
         for i, values in enumerate(itertools.product(*(self.sweep[k] for k in keys))):
-            raw = self.to_dict()
-            raw.pop("sweep")
+            spec = copy.deepcopy(self.spec)
             for k, val in zip(keys, values):
-                raw["budget" if k == "seed" else "system"][k] = val
+                spec["budget" if k == "seed" else "system"][k] = val
             if "seed" not in keys:
-                raw["budget"]["seed"] = self.spec["budget"]["seed"] * 1000 + i
+                spec["budget"]["seed"] = self.spec["budget"]["seed"] * 1000 + i
             label = ",".join(f"{k}={val:g}" for k, val in zip(keys, values))
-            raw["name"] = f"{self.name}[{label}]"
-            yield from_dict(raw)
+            yield Scene(name=f"{self.name}[{label}]", spec=spec, description=self.description)
 
     def label(self) -> str:
         """A file-system safe label of this point."""
@@ -235,6 +234,8 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
     for k in ("M", "omega", "phi", "alpha", "alpha0"):
         if _is_finite(sy[k]):
             sy[k] = float(sy[k])
+        if k in sweep:
+            sweep[k] = [float(v) if _is_finite(v) else v for v in sweep[k]]
     for values in itertools.product(*sweep.values()):  # every point of the sweep
         trial = copy.deepcopy(spec)
         for k, val in zip(sweep, values):
@@ -254,8 +255,13 @@ def builtin_names() -> list[str]:
 
 def load_scene(scene: "str | Path | Mapping[str, Any] | Scene",
                overrides: "Mapping[str, Any] | None" = None) -> Scene:
-    """A Scene from a path, a built-in name, a dict or a Scene, with optional dotted overrides."""
+    """A Scene from a path, a built-in name, a dict or a Scene, with optional dotted overrides.
+
+    This is the edge: everything after it (simulate, the campaign) takes Scenes. A Scene
+    without overrides is returned as it is (it was validated when it was made)."""
     if isinstance(scene, Scene):
+        if not overrides:
+            return scene
         raw = scene.to_dict()
     elif isinstance(scene, Mapping):
         raw = copy.deepcopy(dict(scene))

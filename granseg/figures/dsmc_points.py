@@ -1,13 +1,11 @@
 """DSMC symbols for ``fign2``, ``mu2`` and ``mu15``, from the built-in scenes of granseg.dsmc.
 
-granseg.dsmc is imported lazily and feature-detected: when it (or the scene) is absent the
-figure draws its theory lines and says the DSMC series is missing. ``budget`` picks the
-statistics: "fast" (the default, a few seconds per point; the whole ``reproduce`` in
+granseg.dsmc is imported when a figure asks for its points (it compiles kernels, which a
+theory-only figure should not wait for). ``budget`` picks the statistics: "fast" (the default, a few seconds per point; the whole ``reproduce`` in
 minutes) or "paper" (the paper's dt = 2.5e-4/nu and 2e6 particles per species).
 """
 from __future__ import annotations
 
-import importlib
 import json
 import math
 import re
@@ -34,15 +32,10 @@ def check_budget(budget: str) -> str:
 
 
 def _dsmc():
-    """The granseg.dsmc module, or a reason it cannot be used."""
-    try:
-        mod = importlib.import_module("granseg.dsmc")
-    except ImportError as exc:
-        return None, f"DSMC: granseg.dsmc not importable ({exc})"
-    for name in ("simulate", "load_scene", "builtin_names"):
-        if not hasattr(mod, name):
-            return None, f"DSMC: granseg.dsmc has no {name}() yet"
-    return mod, None
+    """(granseg.dsmc, None): the DSMC ships with the package (kept for callers that check)."""
+    from .. import dsmc
+
+    return dsmc, None
 
 
 def points(scene: str, budget: str = "fast", progress=None) -> tuple[list[dict], str | None]:
@@ -51,20 +44,15 @@ def points(scene: str, budget: str = "fast", progress=None) -> tuple[list[dict],
     Each row has FIELDS. progress(done, total), if given, is called after every point.
     """
     check_budget(budget)
-    mod, why = _dsmc()
-    if mod is None:
-        return [], why
-    try:
-        names = mod.builtin_names()
-    except Exception as exc:  # a half-built package must not take the figure down
-        return [], f"DSMC: cannot list built-in scenes ({exc})"
+    from .. import dsmc
+
+    names = dsmc.builtin_names()
     if scene not in names:
         return [], f"DSMC: no built-in scene {scene!r} (built-ins: {', '.join(names) or 'none'})"
-    sc = mod.load_scene(scene)
-    pts = list(sc.points())
+    pts = list(dsmc.load_scene(scene, BUDGETS[budget]).points())
     rows = []
     for i, pt in enumerate(pts):
-        res = mod.simulate(pt, overrides=BUDGETS[budget], progress=False)
+        res = dsmc.simulate(pt, progress=False)
         sy = pt.system()
         rows.append({**{k: float(sy[k]) for k in ("M", "omega", "phi", "alpha", "alpha0")},
                      **{k: float(getattr(res, k, math.nan)) for k in FIELDS[5:]}})

@@ -1,0 +1,88 @@
+"""Named state of the DSMC: every slot of the particle rows and of the small arrays.
+
+The kernel template reads the indices from here (they are rendered into the kernel as
+literal integers), the Python side reads them by name, and so do the tests. Adding a slot
+is one edit here; nothing else counts positions.
+
+    gas row       v (d components), clock
+    intruder row  v (d), r (d), clock, bridge
+    p             the run's constants (time step, thermostat, candidate rates, collision rule)
+    carry         what one kernel call hands to the next (NTC remainders, majorants, tallies)
+    counts        integer tallies (candidates, collisions, majorant exceedances)
+
+``clock`` is the step up to which a row's lazy thermostat kicks (and, for intruders,
+streaming) are realized, stored as float64 (exact below 2^53); ``bridge`` is an intruder's
+pending variance of the position noise not yet drawn (docs/DSMC.md, "Thermostat").
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Names of the slots along one axis of an array; a field may span several slots.
+
+    ``layout.name`` is the index of a one-slot field and the ``range`` of a wider one
+    (so ``layout.v[1]`` is the y component), ``layout.cols(name)`` a slice for NumPy.
+    """
+
+    fields: tuple[tuple[str, int], ...]
+
+    def _start(self, name: str) -> tuple[int, int]:
+        start = 0
+        for n, width in self.fields:
+            if n == name:
+                return start, width
+            start += width
+        raise AttributeError(f"no slot {name!r}; slots: {[n for n, _ in self.fields]}")
+
+    def __getattr__(self, name: str) -> "int | range":
+        if name.startswith("__"):
+            raise AttributeError(name)
+        start, width = self._start(name)
+        return start if width == 1 else range(start, start + width)
+
+    def cols(self, name: str) -> slice:
+        """The slice of field ``name`` (for array[:, layout.cols("v")])."""
+        start, width = self._start(name)
+        return slice(start, start + width)
+
+    @property
+    def width(self) -> int:
+        """Number of slots (the length of the axis)."""
+        return sum(w for _, w in self.fields)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(n for n, _ in self.fields)
+
+
+def _scalars(*names: str) -> Layout:
+    return Layout(tuple((n, 1) for n in names))
+
+
+def gas_row(d: int) -> Layout:
+    """A gas particle: velocity and kick clock (32 B for d = 3)."""
+    return Layout((("v", d), ("clock", 1)))
+
+
+def intruder_row(d: int) -> Layout:
+    """An intruder: velocity, position, clock, pending bridge variance (one 64 B cache
+    line for d = 3)."""
+    return Layout((("v", d), ("r", d), ("clock", 1), ("bridge", 1)))
+
+
+#: Constants of a run: dt, s2 = xi^2 dt (kick variance per step and component), cgg / cig
+#: (gas-gas / intruder-gas candidates per step per unit majorant, without chi), the
+#: restitution coefficients, mu = m/(m + m0), and the contact values chi, chi0.
+PARAMS = _scalars("dt", "s2", "cgg", "cig", "alpha", "alpha0", "mu", "chi", "chi0")
+#: Carried between kernel calls: NTC remainders, majorants |g|_max, energy lost (gas-gas).
+CARRY = _scalars("rem_gg", "rem_ig", "gmax", "gmax0", "eloss")
+#: Integer tallies: candidates and collisions of both kinds, majorant exceedances.
+COUNTS = _scalars("cand_gg", "coll_gg", "cand_ig", "coll_ig", "exceed_gg", "exceed_ig")
+
+
+def template_context(d: int) -> dict[str, Layout]:
+    """The layouts under the names the kernel template uses."""
+    return {"G": gas_row(d), "I": intruder_row(d), "P": PARAMS, "C": CARRY, "K": COUNTS}

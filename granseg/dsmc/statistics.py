@@ -1,0 +1,181 @@
+"""Estimators and the statistics of a run: one estimator per quantity.
+
+Errors are one standard error. Time series are strongly correlated sample to sample, so
+every error comes from batch means (contiguous blocks of the production run, each much
+longer than the relaxation times) or from independent sub-ensembles of intruders.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .kernels import KernelSpec
+from .layout import COUNTS
+from .scene import Scene
+from .setup import Setup
+
+#: Scalars recorded once per block (the time series); "msd" holds one value per sub-ensemble.
+TS_SCALARS = ("t", "T", "T0", "a2", "a2_0", "eloss", "coll_gg", "coll_ig", "gmax", "gmax0")
+
+
+@dataclass
+class Result:
+    """Statistics of one run (errors: one standard error) plus its time series."""
+
+    scene: dict[str, Any]
+    seed: int
+    operators: list[str]
+    complete: bool
+    kernel: str = ""  # granseg_dsmc_kernel_<hash of the rendered source>
+    T: float = math.nan
+    T_err: float = math.nan
+    gamma: float = math.nan
+    gamma_err: float = math.nan
+    D0_star: float = math.nan
+    D0_star_err: float = math.nan
+    D_self: float = math.nan
+    zeta_star: float = math.nan
+    zeta_star_err: float = math.nan
+    zeta_star_gaussian: float = math.nan
+    a2: float = math.nan
+    a2_err: float = math.nan
+    a2_intruder: float = math.nan
+    a2_intruder_err: float = math.nan
+    nu_coll_gas: float = math.nan
+    nu_coll_intruder: float = math.nan
+    collisions: int = 0
+    acceptance: float = math.nan
+    exceedances: int = 0
+    steps: int = 0
+    wall_time: float = 0.0
+    timeseries: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
+
+    def summary(self) -> dict[str, Any]:
+        """Everything but the time series, JSON-ready."""
+        out = {k: v for k, v in asdict(self).items() if k != "timeseries"}
+        return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in out.items()}
+
+
+def temperature_and_a2(v: np.ndarray, m: float) -> tuple[float, float]:
+    """T = m <V^2>/d and a2 = d/(d+2) <V^4>/<V^2>^2 - 1 (velocities already in the gas frame)."""
+    d = v.shape[1]
+    c2 = np.einsum("ij,ij->i", v, v)
+    m2 = c2.mean()
+    m4 = np.dot(c2, c2) / c2.size
+    return float(m * m2 / d), float(d / (d + 2) * m4 / m2**2 - 1.0)
+
+
+def batch_mean(x: np.ndarray, batches: int) -> tuple[float, float]:
+    """Mean of a correlated series and its standard error from `batches` batch means."""
+    x = np.asarray(x, float)
+    nb = min(batches, x.size)
+    if nb < 2:
+        return float(x.mean()), float("nan")
+    parts = np.array_split(x, nb)
+    means = np.array([p.mean() for p in parts])
+    return float(x.mean()), float(means.std(ddof=1) / np.sqrt(nb))
+
+
+def batch_ratio(num: np.ndarray, den: np.ndarray, batches: int) -> tuple[float, float]:
+    """<num>/<den> with the standard error of the batch ratios (e.g. gamma = <T0>/<T>)."""
+    num, den = np.asarray(num, float), np.asarray(den, float)
+    nb = min(batches, num.size)
+    value = float(num.mean() / den.mean())
+    if nb < 2:
+        return value, float("nan")
+    r = np.array([a.mean() / b.mean() for a, b in zip(np.array_split(num, nb),
+                                                       np.array_split(den, nb))])
+    return value, float(r.std(ddof=1) / np.sqrt(nb))
+
+
+def msd_slopes(msd: np.ndarray, t_rel: np.ndarray, segment_of: np.ndarray,
+               fit_from: float) -> np.ndarray:
+    """Least-squares slope d<|dr|^2>/dt of every (segment, sub-ensemble) in the linear regime.
+
+    msd (n_samples, K): mean square displacement of each sub-ensemble since its segment
+    origin; t_rel the time since that origin; segment_of the segment index of each sample.
+    Only complete segments and samples with t_rel >= fit_from enter. Returns (n_seg, K).
+    """
+    out = []
+    for s in np.unique(segment_of):
+        sel = (segment_of == s) & (t_rel >= fit_from - 1e-12)
+        t = t_rel[sel]
+        if t.size < 2:
+            continue
+        tc = t - t.mean()
+        y = msd[sel]
+        out.append(tc @ (y - y.mean(axis=0)) / (tc @ tc))
+    return np.array(out).reshape(-1, msd.shape[1])
+
+
+def zeta_star_series(eloss: np.ndarray, T: np.ndarray, sample_every: float, N: int,
+                     d: int) -> np.ndarray:
+    """zeta* per block, zeta = (dE/dt)/((d/2) N T) and zeta* = zeta/nu with nu = sqrt(2T)
+    (cf. (n5)), from the cumulative energy lost in gas-gas collisions at each sample."""
+    dE = np.diff(np.concatenate([[0.0], np.asarray(eloss, float)]))
+    return dE / sample_every / (0.5 * d * N * T) / np.sqrt(2 * T)
+
+
+def series_arrays(ts: dict[str, list]) -> dict[str, np.ndarray]:
+    """The recorded lists as arrays (msd: (samples, sub-ensembles))."""
+    out = {k: np.asarray(ts[k], dtype=float) for k in TS_SCALARS}
+    msd = np.asarray(ts["msd"], dtype=float)
+    out["msd"] = msd.reshape(len(ts["msd"]), -1) if msd.size else np.zeros((0, 0))
+    return out
+
+
+def statistics(sc: Scene, su: Setup, spec: KernelSpec, st: dict[str, np.ndarray],
+               arrs: dict[str, np.ndarray], complete: bool) -> Result:
+    """The Result of a run from its final state and its time series."""
+    b, ob = sc["budget"], sc["observables"]
+    res = Result(scene=sc.to_dict(), seed=b["seed"], operators=spec.operators,
+                 complete=complete, timeseries=arrs, steps=int(st["step"]))
+    c = st["counts"]
+    coll = c[COUNTS.coll_gg] + c[COUNTS.coll_ig]
+    res.collisions = int(coll)
+    res.acceptance = float(coll / max(1, c[COUNTS.cand_gg] + c[COUNTS.cand_ig]))
+    res.exceedances = int(c[COUNTS.exceed_gg] + c[COUNTS.exceed_ig])
+    res.zeta_star_gaussian = su.zeta_star_gaussian
+    ne = su.n_equil
+    n = arrs["t"].size
+    if n <= ne:
+        return res
+    nb = b["batches"]
+    se = su.sample_every
+    prod = slice(ne, n)
+    T = arrs["T"][prod]
+    res.T, res.T_err = batch_mean(T, nb)
+    res.a2, res.a2_err = batch_mean(arrs["a2"][prod], nb)
+    N, N0 = b["particles"], st["intr"].shape[0]
+    tprod = (n - ne) * se
+    nu = math.sqrt(2 * res.T)
+    # per-particle collision frequencies, in units of nu at the measured T
+    coll_gg = arrs["coll_gg"][n - 1] - (arrs["coll_gg"][ne - 1] if ne else 0.0)
+    res.nu_coll_gas = float(2 * coll_gg / (N * tprod) / nu)
+    if spec.energy_loss:
+        zeta = zeta_star_series(arrs["eloss"], arrs["T"], se, N, su.d)
+        res.zeta_star, res.zeta_star_err = batch_mean(zeta[prod], nb)
+    if spec.intruders:
+        res.gamma, res.gamma_err = batch_ratio(arrs["T0"][prod], T, nb)
+        res.a2_intruder, res.a2_intruder_err = batch_mean(arrs["a2_0"][prod], nb)
+        coll_ig = arrs["coll_ig"][n - 1] - (arrs["coll_ig"][ne - 1] if ne else 0.0)
+        res.nu_coll_intruder = float(coll_ig / (N0 * tprod) / nu)
+    if spec.positions and arrs["msd"].shape[0] > ne:
+        k = np.arange(n - ne)
+        bps = su.blocks_per_segment
+        seg = k // bps
+        t_rel = (k % bps + 1) * se
+        full = seg < (n - ne) // bps  # complete segments only
+        slopes = msd_slopes(arrs["msd"][prod][full], t_rel[full], seg[full], ob["msd_fit_from"])
+        if slopes.size:
+            d_self = slopes.mean(axis=0) / (2 * su.d)  # d<|dr|^2>/dt = 2 d D_self  (E4)
+            # D0* = (m0^2 nu/(rho T)) D0 = (m0 nu/T) D_self, with nu = sqrt(2T) (E4)
+            dstar = su.M * nu / res.T * d_self
+            res.D_self = float(d_self.mean())
+            res.D0_star = float(dstar.mean())
+            rel = dstar.std(ddof=1) / math.sqrt(dstar.size) / res.D0_star
+            res.D0_star_err = float(res.D0_star * math.hypot(rel, 0.5 * res.T_err / res.T))
+    return res
