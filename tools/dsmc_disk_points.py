@@ -20,9 +20,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
 
-from granseg.dsmc import load_scene, simulate  # noqa: E402
+from granseg.dsmc import load_scene, simulate
 
 D = 2
 OMEGA = 2.0

@@ -1,8 +1,8 @@
 """DSMC symbols for ``fign2``, ``mu2`` and ``mu15``, from the built-in scenes of granseg.dsmc.
 
-granseg.dsmc is imported on first use (it compiles kernels). ``budget`` picks the
-statistics: "fast" (the default, a few seconds per point; the whole ``reproduce`` in
-minutes) or "paper" (the paper's dt = 2.5e-4/nu and 2e6 particles per species).
+granseg.dsmc is imported when a figure asks for its points (it compiles kernels, which a
+theory-only figure should not wait for). ``budget`` picks the statistics: "fast" (the
+default, a few seconds per point; the whole ``reproduce`` in minutes) or "paper" (the paper's dt = 2.5e-4/nu and 2e6 particles per species).
 """
 from __future__ import annotations
 
@@ -38,14 +38,13 @@ def points(scene: str, budget: str = "fast", progress=None) -> tuple[list[dict],
 
     progress(done, total), if given, is called after every point.
     """
-    from .. import dsmc as mod
+    from .. import dsmc
 
     check_budget(budget)
-    sc = mod.load_scene(scene)
-    pts = list(sc.points())
+    pts = list(dsmc.load_scene(scene, BUDGETS[budget]).points())
     rows = []
     for i, pt in enumerate(pts):
-        res = mod.simulate(pt, overrides=BUDGETS[budget], progress=False)
+        res = dsmc.simulate(pt, progress=False)
         sy = pt.system()
         rows.append({**{k: float(sy[k]) for k in ("M", "omega", "phi", "alpha", "alpha0")},
                      **{k: float(getattr(res, k, math.nan)) for k in FIELDS[5:]}})
