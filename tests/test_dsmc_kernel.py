@@ -50,29 +50,29 @@ def _run_kernel(sc, n_steps):
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
     k = load(spec)
-    k.advance(n_steps, 0, st["gas"], st["intr"], st["rng"], st["carry"], st["counts"],
-              su.params)
+    k.advance(n_steps, 0, st["gas"], st["intr"], su.gas_bounds, su.intr_bounds, st["rng"],
+              st["carry"], st["counts"], su.params)
     return st
 
 
 @pytest.mark.parametrize("d", [2, 3])
 def test_elastic_free_gas_conserves_energy_and_momentum_to_rounding(d):
     sc = scene(system={"d": d, "alpha": 1.0, "M": 0.5, "omega": 1.5},
-               effects={"thermostat": False})
+               effects={"thermostat": False}, budget={"group_size": 500})  # 4 groups
     su = setup(sc)
     st0 = initial_state(sc, su)
     v, v0 = velocities(st0, d)
     e0, p0 = np.einsum("ij,ij", v, v), v.sum(axis=0)
     e00 = 0.5 * su.M * np.einsum("ij,ij", v0, v0)
     st = _run_kernel(sc, 8000)  # 2/nu: several collisions per particle
-    assert st["counts"][COUNTS.coll_gg] > 2 * 2000
+    assert st["counts"][:, COUNTS.coll_gg].sum() > 2 * 2000
     v, v0 = velocities(st, d)
     e1 = np.einsum("ij,ij", v, v)
     assert abs(e1 / e0 - 1) < 1e-12
     assert np.abs(v.sum(axis=0) - p0).max() < 1e-11
     # alpha0 = 1: intruder-gas collisions conserve energy in the elastic equilibrium on average
     e01 = 0.5 * su.M * np.einsum("ij,ij", v0, v0)
-    assert st["counts"][COUNTS.coll_ig] > 1000 and abs(e01 / e00 - 1) < 0.2
+    assert st["counts"][:, COUNTS.coll_ig].sum() > 1000 and abs(e01 / e00 - 1) < 0.2
 
 
 @pytest.mark.parametrize("d, phi", [(3, 0.3), (2, 0.4)])

@@ -1,11 +1,18 @@
-"""Benchmark: collisions per second per core, specialized numba kernel vs NumPy baseline.
+"""Benchmark: DSMC throughput, kernel vs NumPy baseline, and scaling with N and threads.
 
-    python -m tools.bench_dsmc [--particles N] [--seconds S]
+    python -m tools.bench_dsmc [--particles N] [--seconds S] [--sizes N1,N2,...] [--no-compile]
 
-For each scene (the paper's heated dense point with D0 observed, and an elastic free gas
-without thermostat) both implementations run the same scene in this process, one core,
-and the ratio is printed. Also the JIT compile time of the kernel, cold (empty
-GRANSEG_CACHE) and cached (second process on the same cache), in fresh subprocesses.
+1. For each scene (the paper's heated dense point with D0 observed, the same for gamma
+   only, and an elastic free gas without thermostat) the kernel and the vectorized-NumPy
+   baseline (tools/dsmc_baseline_numpy.py) run the same scene in this process on one core;
+   the ratio is printed.
+2. Scaling (heated dense, D0 observed): collisions per second per core at each N of
+   --sizes (per species) for the old kernel (one group: candidates drawn from the whole
+   gas, one thread) and the new one (cache-sized candidate groups, regrouped every block),
+   on one thread and on two; whole blocks are timed (regroup, advance, sync, drift
+   removal, sample). Printed: the rates, new(N)/new(smallest N) per core, and the
+   speed-up from 1 to 2 threads.
+3. The JIT compile time of the kernel, cold (empty GRANSEG_CACHE) and cached.
 """
 from __future__ import annotations
 
@@ -19,8 +26,11 @@ from pathlib import Path
 
 from granseg.dsmc.kernels import load, spec_for
 from granseg.dsmc.layout import COUNTS
+from granseg.dsmc.run import Workspace, Sampler, run_block
 from granseg.dsmc.scene import load_scene
 from granseg.dsmc.setup import initial_state, setup
+from granseg.dsmc.statistics import TS_SCALARS
+from granseg.dsmc.threads import use_threads
 from tools import dsmc_baseline_numpy
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -42,21 +52,75 @@ def scenes(n: int) -> dict[str, dict]:
     }
 
 
+def _collisions(st) -> int:
+    return int(st["counts"][:, COUNTS.coll_gg].sum() + st["counts"][:, COUNTS.coll_ig].sum())
+
+
 def kernel_rate(scene: dict, seconds: float) -> float:
+    """Collisions per CPU-second of kernel.advance alone, one thread."""
     sc = load_scene(scene)
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
     k = load(spec)
-    args = lambda: (st["gas"], st["intr"], st["rng"], st["carry"], st["counts"],  # noqa: E731
-                    su.params)
-    step = k.advance(400, 0, *args())  # compile/warm up, reach the majorants
-    coll = lambda: int(st["counts"][COUNTS.coll_gg] + st["counts"][COUNTS.coll_ig])  # noqa: E731
-    c0 = coll()
-    n, t0 = 2000, time.process_time()
-    while time.process_time() - t0 < seconds:
-        step = k.advance(n, step, *args())
-    el = time.process_time() - t0
-    return (coll() - c0) / el
+    args = lambda: (st["gas"], st["intr"], su.gas_bounds, su.intr_bounds,  # noqa: E731
+                    st["rng"], st["carry"], st["counts"], su.params)
+    with use_threads(1):
+        step = k.advance(400, 0, *args())  # compile/warm up, reach the majorants
+        c0 = _collisions(st)
+        n, t0 = 2000, time.process_time()
+        while time.process_time() - t0 < seconds:
+            step = k.advance(n, step, *args())
+        el = time.process_time() - t0
+    return (_collisions(st) - c0) / el
+
+
+TS_KEYS = (*TS_SCALARS, "msd")
+
+
+def block_rate(scene: dict, threads: int, seconds: float) -> tuple[float, float]:
+    """(collisions per wall-second, per CPU-second) of whole blocks on `threads` threads."""
+    sc = load_scene(scene)
+    su, spec = setup(sc), spec_for(sc)
+    st = initial_state(sc, su)
+    k, work = load(spec), Workspace(st["gas"])
+    sampler, ts = Sampler(sc, su, spec, st["intr"].shape[0]), {k: [] for k in TS_KEYS}
+    with use_threads(threads):
+        run_block(k, st, su, spec, work, sampler, ts)  # warm-up (and compile)
+        c0, w0, p0 = _collisions(st), time.perf_counter(), time.process_time()
+        blocks = 0
+        while blocks < 2 or time.perf_counter() - w0 < seconds:
+            run_block(k, st, su, spec, work, sampler, ts)
+            blocks += 1
+        wall, cpu = time.perf_counter() - w0, time.process_time() - p0
+    c = _collisions(st) - c0
+    return c / wall, c / cpu
+
+
+def scaling_scene(n: int, group_size: int) -> dict:
+    return {"system": {"d": 3, "M": 2.0, "omega": 2.0, "phi": 0.2, "alpha": 0.8},
+            "observables": {"D0": True},
+            "budget": {"particles": n, "intruders": n, "group_size": group_size}}
+
+
+def scaling(sizes: list[int], seconds: float) -> None:
+    from granseg.dsmc.scene import DEFAULTS
+
+    S = DEFAULTS["budget"]["group_size"]
+    print(f"\n# scaling, heated dense with D0 (M=2, alpha=0.8): collisions/s per core of whole "
+          f"blocks; new: groups of ~{S} gas particles (+ their intruders)")
+    print("# per core = collisions / (wall time x threads); in () per CPU-second of the process")
+    print(f"{'N per species':>13s} {'old, 1 thread':>22s} {'new, 1 thread':>22s} "
+          f"{'new, 2 threads':>22s} {'new/old':>8s} {'1->2 thr':>8s}")
+    ref = None
+    for n in sizes:
+        old = block_rate(scaling_scene(n, 0), 1, seconds)
+        new1 = block_rate(scaling_scene(n, S), 1, seconds)
+        new2 = block_rate(scaling_scene(n, S), 2, seconds)
+        ref = ref or new1[0]
+        cell = lambda r, t: f"{r[0] / t:9.3g} ({r[1]:9.3g})"  # noqa: E731
+        print(f"{n:13d} {cell(old, 1):>22s} {cell(new1, 1):>22s} {cell(new2, 2):>22s} "
+              f"{new1[0] / old[0]:8.2f} {new2[0] / new1[0]:8.2f}", flush=True)
+    print(f"# new, 1 thread, at N = {sizes[-1]}: {new1[0] / ref:.0%} of its rate at N = {sizes[0]}")
 
 
 def baseline_rate(scene: dict, seconds: float) -> float:
@@ -97,6 +161,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--particles", type=int, default=20000, help="per species")
     ap.add_argument("--seconds", type=float, default=3.0, help="timing per measurement")
+    ap.add_argument("--sizes", default="20000,200000,2000000",
+                    help="particle numbers per species for the scaling table (comma-separated)")
     ap.add_argument("--no-compile", action="store_true")
     args = ap.parse_args(argv)
     try:
@@ -111,6 +177,7 @@ def main(argv=None) -> int:
         k = kernel_rate(sc, args.seconds)
         b = baseline_rate(sc, args.seconds)
         print(f"{name:55s} {k:14.3g} {b:13.3g} {k / b:7.0f}", flush=True)
+    scaling([int(x) for x in args.sizes.split(",")], args.seconds)
     if not args.no_compile:
         (cw, cc), (hw, hc) = compile_times()
         print(f"JIT (import + render + compile + tiny run): cold cache {cw:.1f} s wall / "

@@ -45,11 +45,12 @@ def run(scene, n_steps: int, seed: int = 0) -> tuple[int, float]:
         "dt", "s2", "cgg", "cig", "alpha", "alpha0", "mu", "chi", "chi0"))
     if not spec.dense:
         chi = chi0 = 1.0
-    gmax, gmax0 = st["carry"][CARRY.gmax], st["carry"][CARRY.gmax0]
+    gmax, gmax0 = st["carry"][0, CARRY.gmax], st["carry"][0, CARRY.gmax0]
     rem_gg = rem_ig = 0.0
     sd = math.sqrt(s2)
     rng = np.random.default_rng(seed)
     N, N0 = v.shape[0], v0.shape[0]
+    cgg, cig = cgg * N, cig * N0  # candidates per step and unit majorant (one group)
     coll = 0
     t0 = time.process_time()
     for _ in range(n_steps):

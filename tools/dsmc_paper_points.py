@@ -1,6 +1,11 @@
 """DSMC data for the paper's comparison figures: gamma(alpha) and D0*(alpha)/D0*(1).
 
-    python -m tools.dsmc_paper_points [--runs DIR] [--data DIR] [--resume] [--extra]
+    python -m tools.dsmc_paper_points [--budget long|paper] [--runs DIR] [--data DIR]
+                                      [--resume] [--extra] [--threads N]
+
+--budget paper: the paper's statistics, 2e6 particles and 2e6 intruders per point (the
+stored data: ``python -m tools.dsmc_paper_points --budget paper --resume``); long (the
+default): 5e4 of each, the statistics the shipped data were first made with.
 
 (d, omega, phi) = (3, 2, 0.2), alpha = alpha0 in {1, 0.9, 0.7, 0.5}, M in {1/8, 2}
 (figs fign2, mu2); --extra adds M in {1/5, 1/2} (fig mu15). One process, points in
@@ -29,7 +34,11 @@ MAIN_M = (0.125, 2.0)
 EXTRA_M = (0.2, 0.5)
 
 
-def scene_for(M: float, alpha: float, seed: int) -> dict:
+#: Particles (and intruders) per point for each --budget.
+PARTICLES = {"long": 50000, "paper": 2_000_000}
+
+
+def scene_for(M: float, alpha: float, seed: int, particles: int = PARTICLES["long"]) -> dict:
     """The paper's system; MSD windows scaled to the intruder's velocity relaxation time
     1/(nu nu_D*) (about 0.14/nu for M = 2, 0.02/nu for M = 1/8)."""
     heavy = M >= 1.0
@@ -41,7 +50,7 @@ def scene_for(M: float, alpha: float, seed: int) -> dict:
         "observables": {"gamma": True, "D0": True, "cooling_rate": True, "a2": True,
                         "msd_segment": 4.0 if heavy else 1.5,
                         "msd_fit_from": 1.5 if heavy else 0.5, "subensembles": 10},
-        "budget": {"particles": 50000, "intruders": 50000, "dt": 2.5e-4,
+        "budget": {"particles": particles, "intruders": particles, "dt": 2.5e-4,
                    "sample_every": 0.25, "equilibration": 5.0,
                    "duration": 80.0 if heavy else 45.0, "seed": seed, "batches": 10,
                    "checkpoint_every": 60.0},
@@ -109,20 +118,28 @@ def write(rows: list[dict], scenes: dict, data: Path) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--runs", default=str(ROOT / "granseg-runs" / "dsmc_paper_points"))
+    ap.add_argument("--budget", choices=sorted(PARTICLES), default="long",
+                    help="particles per point: long = 5e4, paper = 2e6 (the paper's)")
+    ap.add_argument("--threads", type=int, default=None,
+                    help="threads per point (default NUMBA_NUM_THREADS)")
+    ap.add_argument("--runs", default=None,
+                    help="checkpoints (default granseg-runs/dsmc_paper_points[_paper])")
     ap.add_argument("--data", default=str(ROOT / "granseg" / "data"))
     ap.add_argument("--resume", action="store_true")
     ap.add_argument("--extra", action="store_true", help="also M = 1/5 and 1/2 (fig mu15)")
     ap.add_argument("--collect", action="store_true",
                     help="only rebuild the data files from the finished points under --runs")
     args = ap.parse_args(argv)
+    if args.runs is None:
+        suffix = "" if args.budget == "long" else f"_{args.budget}"
+        args.runs = str(ROOT / "granseg-runs" / f"dsmc_paper_points{suffix}")
     masses = MAIN_M + (EXTRA_M if args.extra else ())
     rows, scenes = [], {}
     seed = 100
     for M in masses:
         for alpha in ALPHAS:
             seed += 1
-            sc = scene_for(M, alpha, seed)
+            sc = scene_for(M, alpha, seed, PARTICLES[args.budget])
             t0 = time.time()
             done = Path(args.runs) / sc["name"] / "result.json"
             finished = done.exists() and json.loads(done.read_text())["scene"] == \
@@ -132,7 +149,8 @@ def main(argv=None) -> int:
                     continue
                 r = argparse.Namespace(**json.loads(done.read_text()))
             else:
-                r = simulate(sc, out=args.runs, resume=args.resume, progress=True)
+                r = simulate(load_scene(sc), out=args.runs, resume=args.resume, progress=True,
+                             threads=args.threads)
             row = {"M": M, "alpha": alpha, "alpha0": alpha, "gamma": r.gamma,
                    "gamma_err": r.gamma_err, "D0_star": r.D0_star, "D0_star_err": r.D0_star_err,
                    "T": r.T, "a2": r.a2, "a2_intruder": r.a2_intruder,

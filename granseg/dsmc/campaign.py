@@ -42,31 +42,38 @@ def expand(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]",
     return out
 
 
-def _run_point(scene: Scene, out: str | None, resume: bool) -> Result:
-    return simulate(scene, out=out, resume=resume, progress=False)
+def _run_point(scene: Scene, out: str | None, resume: bool, threads: int | None) -> Result:
+    return simulate(scene, out=out, resume=resume, progress=False, threads=threads)
 
 
 def run_campaign(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]", *,
                  overrides: Mapping[str, Any] | None = None, scheduler: str | None = None,
                  workers: int | None = None, out: "str | Path | None" = None,
-                 resume: bool = False, progress: bool = True) -> list[Result]:
+                 resume: bool = False, progress: bool = True,
+                 threads: int | None = None) -> list[Result]:
     """Run every point of `scenes`; results in point order.
 
     scheduler: a Dask scheduler address (``tcp://...``) or a distributed.Client; None runs
     on local processes (``workers`` of them, an integer >= 1; default min(points, cpu
     count)). An unreachable scheduler raises OSError after SCHEDULER_CONNECT_TIMEOUT seconds.
+    threads: per run; default NUMBA_NUM_THREADS for a serial campaign, and that divided
+    among the local worker processes otherwise (results do not depend on it).
     """
     check_workers(workers)
     points = expand(scenes, overrides)
     out_s = None if out is None else str(out)
     if scheduler is not None:
-        return _run_dask(points, scheduler, out_s, resume)
+        return _run_dask(points, scheduler, out_s, resume, threads)
     n = workers or min(len(points), os.cpu_count() or 1)
     if n <= 1 or len(points) == 1:
-        return [simulate(p, out=out_s, resume=resume, progress=progress) for p in points]
+        return [simulate(p, out=out_s, resume=resume, progress=progress, threads=threads)
+                for p in points]
+    if threads is None:
+        import numba
+        threads = max(1, numba.config.NUMBA_NUM_THREADS // n)
     ctx = multiprocessing.get_context("spawn")  # no fork of a process holding LLVM/threads
     with cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx) as pool:
-        futs = [pool.submit(_run_point, p, out_s, resume) for p in points]
+        futs = [pool.submit(_run_point, p, out_s, resume, threads) for p in points]
         _progress(futs, progress)
         return [f.result() for f in futs]
 
@@ -83,13 +90,14 @@ def _progress(futs: Iterable[cf.Future], enabled: bool) -> None:
 
 
 def _run_dask(points: list[Scene], scheduler: Any, out: str | None,
-              resume: bool) -> list[Result]:
+              resume: bool, threads: int | None) -> list[Result]:
     from distributed import Client
 
     client = scheduler if isinstance(scheduler, Client) else \
         Client(scheduler, timeout=SCHEDULER_CONNECT_TIMEOUT)
     try:
-        futs = client.map(_run_point, points, out=out, resume=resume, pure=False)
+        futs = client.map(_run_point, points, out=out, resume=resume, threads=threads,
+                          pure=False)
         return client.gather(futs)
     finally:
         if client is not scheduler:

@@ -1,8 +1,8 @@
 """Checkpoints: the complete state of a run at a block boundary, in one .npz file.
 
-Contents (format 3): the particle rows ``gas`` (N, d+1) = [velocity, kick clock] and
-``intr`` (N0, 2d+2) = [velocity, position, clock, pending bridge variance], the xoshiro256+ state
-``rng`` (uint64[4]), the NTC remainders and majorants ``carry``, the counters ``counts``,
+Contents (format 4; slots named in granseg.dsmc.layout): the particle rows ``gas`` and
+``intr``, the xoshiro256** states ``rng`` (one per candidate group, plus the regrouping
+stream), the per-group NTC remainders and majorants ``carry``, the counters ``counts``,
 the step and block indices, every recorded sample ``ts_*``, and the scene as JSON. Since
 the kernels draw all their randomness from ``rng``, resuming from a checkpoint continues
 the very same trajectory: a resumed run is bit-identical to an uninterrupted one.
@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-FORMAT = 3
+FORMAT = 4
 
 
 def save(path: Path, arrays: dict[str, np.ndarray], scene: dict[str, Any]) -> None:

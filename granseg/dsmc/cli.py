@@ -1,7 +1,7 @@
 """The ``granseg simulate`` subcommand: run a scene (or sweep) and report gamma, D0*.
 
     granseg simulate SCENE.toml|NAME [--set key=value ...] [--json] [--out DIR]
-                     [--resume] [--scheduler tcp://...] [--workers N]
+                     [--resume] [--threads N] [--scheduler tcp://...] [--workers N]
 
 Prints gamma and D0* with their standard errors (a table for a sweep), writes
 result.json, timeseries.csv and checkpoint.npz per point under --out (default
@@ -38,6 +38,10 @@ def add_parser(subparsers: "argparse._SubParsersAction") -> argparse.ArgumentPar
                         "one is an error after a few seconds)")
     p.add_argument("--workers", type=int, default=None,
                    help="local worker processes for sweeps (>= 1)")
+    p.add_argument("--threads", type=int, default=None,
+                   help="threads per run (default NUMBA_NUM_THREADS; a sweep on local "
+                        "processes divides them among its workers); results do not depend "
+                        "on it")
     p.set_defaults(func=run)
     return p
 
@@ -72,9 +76,11 @@ def run(args: argparse.Namespace) -> int:
     """Execute ``simulate``; returns the exit code (2 on bad input or an OS error)."""
     from .campaign import check_workers, expand, run_campaign
     from .run import simulate
+    from .threads import check_threads
 
     try:
         check_workers(args.workers)
+        check_threads(args.threads)
         overrides = _overrides(args.overrides)
         points = expand(args.scene, overrides)
         try:  # fail early, and by name, on an unusable --out
@@ -84,10 +90,10 @@ def run(args: argparse.Namespace) -> int:
                           f"{exc.strerror or exc}") from None
         if len(points) == 1:
             results = [simulate(points[0], out=args.out, resume=args.resume,
-                                progress=True)]
+                                progress=True, threads=args.threads)]
         else:
             results = run_campaign(points, scheduler=args.scheduler, workers=args.workers,
-                                   out=args.out, resume=args.resume)
+                                   out=args.out, resume=args.resume, threads=args.threads)
     except (ValueError, OSError, MemoryError) as exc:
         print(f"granseg simulate: error: {_one_line(exc)}", file=sys.stderr)
         return 2

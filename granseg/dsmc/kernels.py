@@ -44,6 +44,7 @@ class KernelSpec:
     positions: bool
     dense: bool
     energy_loss: bool
+    recollisions: bool = False
 
     @property
     def operators(self) -> list[str]:
@@ -58,6 +59,8 @@ class KernelSpec:
             ops.append("intruder_streaming")
         if self.energy_loss:
             ops.append("energy_loss_tally")
+        if self.recollisions:
+            ops.append("recollision_tally")
         return ops
 
     @property
@@ -77,6 +80,7 @@ def spec_for(scene: Scene) -> KernelSpec:
         positions=bool(ob["D0"] and intruders),
         dense=bool(ef["dense"] and sy["phi"] > 0),
         energy_loss=bool(ob["cooling_rate"]),
+        recollisions=bool(ob["recollisions"]),
     )
 
 
@@ -92,7 +96,7 @@ def render(spec: KernelSpec) -> str:
     """The kernel module's source for this spec."""
     return _environment().get_template("kernel.py.j2").render(
         key=spec.key, operators=spec.operators, **spec.__dict__,
-        **layout.template_context(spec.d))
+        **layout.template_context(spec.d, spec.recollisions))
 
 
 def cache_dir() -> Path:

@@ -4,9 +4,10 @@ Units (docs/DSMC.md): m = sigma = 1 and n sigma^(d-1) = 1; the thermostat's targ
 temperature is T* = 1/2, so that nu = n sigma^(d-1) sqrt(2T/m) = 1 there and times
 (dt, durations) are in units of 1/nu. Reductions use the *measured* steady T.
 
-Each block: ``advance`` (collisions, lazy thermostat kicks and streaming), ``sync_all``
-(realize pending kicks/streaming), removal of the gas mean velocity from both species,
-one sample. The thermostat's kicks do not conserve momentum, so the total gas momentum
+Each block: ``regroup`` (every ``budget.regroup_every``: the gas rows shuffled among the
+candidate groups), ``advance`` (collisions, lazy thermostat kicks and streaming, the groups
+in parallel), ``sync_all`` (realize pending kicks/streaming), ``observe`` (removal of the
+gas mean velocity from both species, the moments of one sample). The thermostat's kicks do not conserve momentum, so the total gas momentum
 would random-walk (Var u = xi^2 t/N per component) and show up as heat in T and drift in
 the MSD; subtracting the gas mean velocity u from all velocities is a Galilean shift that
 leaves every relative velocity, hence the collision process, unchanged.
@@ -24,18 +25,21 @@ import numpy as np
 from . import checkpoint
 from .kernels import KernelSpec, load, spec_for
 from .layout import CARRY, COUNTS
+from .threads import use_threads
 from .outputs import RunFiles, write_progress, write_result
 from .scene import Scene, load_scene
-from .setup import GMAX_SIGMAS, Setup, initial_state, positions, setup, velocities
+from .setup import GMAX_SIGMAS, Setup, initial_state, positions, setup, totals
 from .statistics import TS_SCALARS, Result, series_arrays, statistics, temperature_and_a2
 
 
 def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
              out: "str | Path | None" = None, resume: bool = False, progress: bool = True,
-             max_blocks: int | None = None) -> Result:
+             max_blocks: int | None = None, threads: int | None = None) -> Result:
     """Run a single-point Scene and return its Result.
 
     A path, built-in name or dict is turned into a Scene first (the API's edge).
+    threads: threads for the candidate groups (default: numba's NUMBA_NUM_THREADS); the
+    result does not depend on it (each group has its own random stream).
     out: directory for checkpoint.npz, timeseries.csv and result.json (written as the run
     goes). resume: continue from out's checkpoint (bit-identical to an uninterrupted run).
     max_blocks: stop after this many blocks in this call (time slicing; the Result then
@@ -47,6 +51,13 @@ def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
                          "run it with granseg.dsmc.run_campaign (or the CLI)")
     su, spec = setup(sc), spec_for(sc)
     kern = load(spec)
+    with use_threads(threads):
+        return _run(sc, su, spec, kern, out, resume, progress, max_blocks)
+
+
+def _run(sc: Scene, su: Setup, spec: KernelSpec, kern, out, resume: bool, progress: bool,
+         max_blocks: int | None) -> Result:
+    wall0 = time.perf_counter()
     files = None if out is None else RunFiles.for_scene(out, sc)
     scene_dict = sc.to_dict()
     if resume and files and files.checkpoint.exists():
@@ -56,8 +67,9 @@ def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
         st = initial_state(sc, su)
         ts = {k: [] for k in (*TS_SCALARS, "msd")}
     total = su.n_equil + su.n_prod
-    sampler = _Sampler(sc, su, spec, st["intr"].shape[0])
-    wall0 = last_ckpt = time.perf_counter()
+    sampler = Sampler(sc, su, spec, st["intr"].shape[0])
+    work = Workspace(st["gas"])
+    last_ckpt = time.perf_counter()
     ran = 0
     bar = None
     if progress:
@@ -66,7 +78,7 @@ def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
                    file=sys.stderr, delay=3.0, leave=False)
     try:
         while int(st["block"]) < total and (max_blocks is None or ran < max_blocks):
-            _block(kern, st, su, spec, sampler, ts)
+            run_block(kern, st, su, spec, work, sampler, ts)
             ran += 1
             if bar is not None:
                 bar.update(1)
@@ -89,36 +101,46 @@ def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
     return res
 
 
-def _block(kern, st: dict[str, np.ndarray], su: Setup, spec: KernelSpec,
-           sampler: "_Sampler", ts: dict[str, list]) -> None:
-    """One block: advance, synchronize, remove the drift, sample."""
+class Workspace:
+    """Scratch arrays of the regrouping (not part of the state: rebuilt on resume)."""
+
+    def __init__(self, gas: np.ndarray) -> None:
+        self.buf = np.empty_like(gas)
+        self.perm = np.empty(gas.shape[0], np.int64)
+
+
+def run_block(kern, st: dict[str, np.ndarray], su: Setup, spec: KernelSpec, work: Workspace,
+              sampler: "Sampler | None", ts: dict[str, list] | None) -> None:
+    """One block: regroup (when due), advance, synchronize, remove the drift, sample."""
     blk = int(st["block"])
     prod = blk - su.n_equil
+    if su.groups > 1 and blk % su.blocks_per_regroup == 0:
+        kern.regroup(st["gas"], work.buf, work.perm, st["rng"][-1])
+        st["gas"], work.buf = work.buf, st["gas"]
+        c = st["carry"]  # every group's majorant must bound every new pair
+        c[:, CARRY.gmax] = c[:, CARRY.gmax].max()
+        c[:, CARRY.gmax0] = c[:, CARRY.gmax0].max()
     if spec.positions and prod >= 0 and prod % su.blocks_per_segment == 0:
         positions(st, su.d)[:] = 0.0  # new MSD time origin
-    step = kern.advance(su.steps_per_block, int(st["step"]), st["gas"], st["intr"],
+    gb, ib = su.gas_bounds, su.intr_bounds
+    step = kern.advance(su.steps_per_block, int(st["step"]), st["gas"], st["intr"], gb, ib,
                         st["rng"], st["carry"], st["counts"], su.params)
-    kern.sync_all(step, st["gas"], st["intr"], st["rng"], su.params)
+    kern.sync_all(step, st["gas"], st["intr"], gb, ib, st["rng"], su.params)
     st["step"] = np.int64(step)
-    _remove_drift(*velocities(st, su.d))
-    sampler.record(ts, st, step * su.dt)
-    if not spec.thermostat:  # free cooling: let the majorants follow the cooling
-        T, T0 = ts["T"][-1], ts["T0"][-1]
-        c = st["carry"]
-        c[CARRY.gmax] = min(c[CARRY.gmax], GMAX_SIGMAS * math.sqrt(2 * T))
-        if spec.intruders:
-            c[CARRY.gmax0] = min(c[CARRY.gmax0], GMAX_SIGMAS * math.sqrt(T + T0 / su.M))
+    moments, msd = kern.observe(st["gas"], st["intr"], gb, ib, sampler.K if sampler else 1)
+    if sampler is not None:
+        sampler.record(ts, st, step * su.dt, moments, msd)
+        if not spec.thermostat:  # free cooling: let the majorants follow the cooling
+            T, T0 = ts["T"][-1], ts["T0"][-1]
+            c = st["carry"]
+            c[:, CARRY.gmax] = np.minimum(c[:, CARRY.gmax], GMAX_SIGMAS * math.sqrt(2 * T))
+            if spec.intruders:
+                c[:, CARRY.gmax0] = np.minimum(c[:, CARRY.gmax0],
+                                               GMAX_SIGMAS * math.sqrt(T + T0 / su.M))
     st["block"] = np.int64(blk + 1)
 
 
-def _remove_drift(v: np.ndarray, v0: np.ndarray) -> None:
-    u = v.mean(axis=0)
-    v -= u
-    if v0.size:
-        v0 -= u
-
-
-class _Sampler:
+class Sampler:
     """Appends one sample (TS_SCALARS, and the sub-ensemble MSDs) to the time series."""
 
     def __init__(self, sc: Scene, su: Setup, spec: KernelSpec, n0: int) -> None:
@@ -127,18 +149,18 @@ class _Sampler:
         self.groups = np.arange(n0) % self.K
         self.counts_g = np.bincount(self.groups, minlength=self.K) if spec.positions else None
 
-    def record(self, ts: dict[str, list], st: dict[str, np.ndarray], t: float) -> None:
-        v, v0 = velocities(st, self.su.d)
-        T, a2 = temperature_and_a2(v, 1.0)
-        T0, a20 = temperature_and_a2(v0, self.su.M) if v0.size else (math.nan, math.nan)
-        c, k = st["carry"], st["counts"]
+    def record(self, ts: dict[str, list], st: dict[str, np.ndarray], t: float,
+               moments: np.ndarray, msd: np.ndarray) -> None:
+        """Append the sample at time t; moments, msd as returned by the kernel's observe."""
+        d, N, N0 = self.su.d, st["gas"].shape[0], st["intr"].shape[0]
+        T, a2 = temperature_and_a2(moments[0] / N, moments[1] / N, 1.0, d)
+        T0, a20 = temperature_and_a2(moments[2] / N0, moments[3] / N0, self.su.M, d) \
+            if N0 else (math.nan, math.nan)
+        k, c = totals(st)
         row = dict(t=t, T=T, T0=T0, a2=a2, a2_0=a20, eloss=c[CARRY.eloss],
                    coll_gg=k[COUNTS.coll_gg], coll_ig=k[COUNTS.coll_ig], gmax=c[CARRY.gmax],
                    gmax0=c[CARRY.gmax0])
         for key, val in row.items():
             ts[key].append(val)
         if self.spec.positions:
-            r = positions(st, self.su.d)
-            r2 = np.einsum("ij,ij->i", r, r)
-            ts["msd"].append(np.bincount(self.groups, weights=r2, minlength=self.K)
-                             / self.counts_g)
+            ts["msd"].append(msd / self.counts_g)

@@ -33,12 +33,12 @@ DEFAULTS: dict[str, dict[str, Any]] = {
     "effects": {"thermostat": True, "dense": True},
     "observables": {
         "gamma": True, "D0": False, "cooling_rate": True, "a2": True,
-        "msd_segment": 4.0, "msd_fit_from": 1.5, "subensembles": 8,
+        "msd_segment": 4.0, "msd_fit_from": 1.5, "subensembles": 8, "recollisions": False,
     },
     "budget": {
         "particles": 20000, "intruders": 20000, "dt": 2.5e-4, "sample_every": 0.25,
         "equilibration": 5.0, "duration": 40.0, "seed": 1, "batches": 10,
-        "checkpoint_every": 30.0,
+        "checkpoint_every": 30.0, "group_size": 4096, "regroup_every": 0.25,
     },
 }
 TOP_LEVEL = {"name", "description", "sweep"} | set(DEFAULTS)
@@ -82,10 +82,11 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
         _check(_is_finite(sy[k]) and 0 < sy[k] <= 1, f"system.{k}", "(0, 1]", sy[k])
     for k in ("thermostat", "dense"):
         _check(isinstance(s["effects"][k], bool), f"effects.{k}", "true or false", s["effects"][k])
-    for k in ("gamma", "D0", "cooling_rate", "a2"):
+    for k in ("gamma", "D0", "cooling_rate", "a2", "recollisions"):
         _check(isinstance(ob[k], bool), f"observables.{k}", "true or false", ob[k])
     for section, k in [("budget", "particles"), ("budget", "intruders"), ("budget", "seed"),
-                       ("budget", "batches"), ("observables", "subensembles")]:
+                       ("budget", "batches"), ("budget", "group_size"),
+                       ("observables", "subensembles")]:
         x = s[section][k]
         _check(isinstance(x, int) and not isinstance(x, bool), f"{section}.{k}", "an integer", x)
     _check(b["particles"] >= 2, "budget.particles", ">= 2", b["particles"])
@@ -99,9 +100,12 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
                f"<= {nmax:.0e} per species (each takes {per} B of state for d = {d}, "
                f"{nmax * per / 1e9:.1f} GB at the limit)", b[k])
     _check(b["seed"] >= 0, "budget.seed", ">= 0", b["seed"])
+    _check(b["group_size"] == 0 or 2 <= b["group_size"] <= nmax, "budget.group_size",
+           f"0 (one group: candidates from the whole gas) or an integer in [2, {nmax:.0e}]",
+           b["group_size"])
     _check(b["batches"] >= 2, "budget.batches", ">= 2", b["batches"])
     _check(ob["subensembles"] >= 2, "observables.subensembles", ">= 2", ob["subensembles"])
-    for k in ("dt", "sample_every", "checkpoint_every"):
+    for k in ("dt", "sample_every", "checkpoint_every", "regroup_every"):
         _check(_is_finite(b[k]) and b[k] > 0, f"budget.{k}", "a finite number > 0", b[k])
     _check(b["dt"] <= 0.05, "budget.dt", "(0, 0.05] (units of 1/nu)", b["dt"])
     _check(b["sample_every"] >= b["dt"], "budget.sample_every", ">= budget.dt", b["sample_every"])

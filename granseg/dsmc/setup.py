@@ -13,7 +13,7 @@ import numpy as np
 from ..reference_state import reference_state
 from .kernels import spec_for
 from .layout import CARRY, COUNTS, PARAMS, gas_row, intruder_row
-from .rng import rng_state
+from .rng import streams
 from .scene import Scene
 
 T_TARGET = 0.5  # nu = sqrt(2 T/m) = 1 at the target temperature
@@ -23,6 +23,19 @@ GMAX_SIGMAS = 5.5  # initial majorant |g|_max in units of the per-component std 
 def solid_angle_factor(d: int) -> float:
     """B_d = int dsigma Theta(s.g) (s.g) = pi^((d-1)/2)/Gamma((d+1)/2): pi (d=3), 2 (d=2)."""
     return math.pi ** ((d - 1) / 2) / math.gamma((d + 1) / 2)
+
+
+def group_bounds(n: int, n_groups: int) -> np.ndarray:
+    """Boundaries of n rows split into n_groups contiguous groups of (nearly) equal size."""
+    return np.array([g * n // n_groups for g in range(n_groups + 1)], dtype=np.int64)
+
+
+def n_groups(particles: int, group_size: int) -> int:
+    """Number of candidate groups: particles / group_size rounded (>= 1, >= 2 particles
+    per group); group_size = 0 means one group (candidates from the whole gas)."""
+    if group_size == 0:
+        return 1
+    return max(1, min(particles // 2, round(particles / group_size)))
 
 
 @dataclass(frozen=True)
@@ -40,7 +53,14 @@ class Setup:
     n_equil: int
     n_prod: int
     blocks_per_segment: int
+    blocks_per_regroup: int
     gamma_guess: float
+    gas_bounds: np.ndarray  # gas group g: rows gas_bounds[g]:gas_bounds[g+1]
+    intr_bounds: np.ndarray  # its intruders: rows intr_bounds[g]:intr_bounds[g+1]
+
+    @property
+    def groups(self) -> int:
+        return self.gas_bounds.size - 1
 
     @property
     def dt(self) -> float:
@@ -64,8 +84,8 @@ def setup(scene: Scene) -> Setup:
     params = np.zeros(PARAMS.width)
     params[PARAMS.dt] = dt
     params[PARAMS.s2] = xi2 * dt
-    params[PARAMS.cgg] = 0.5 * b["particles"] * Bd * dt
-    params[PARAMS.cig] = b["intruders"] * Bd * (0.5 * (1.0 + om)) ** (d - 1) * dt
+    params[PARAMS.cgg] = 0.5 * Bd * dt  # x (gas particles of the group)
+    params[PARAMS.cig] = Bd * (0.5 * (1.0 + om)) ** (d - 1) * dt  # x (intruders of the group)
     params[PARAMS.alpha] = sy["alpha"]
     params[PARAMS.alpha0] = sy["alpha0"]
     params[PARAMS.mu] = 1.0 / (1.0 + M)
@@ -77,11 +97,15 @@ def setup(scene: Scene) -> Setup:
     n_prod = max(1, round(b["duration"] / se))
     if ob["D0"]:
         n_prod = max(bps, n_prod // bps * bps)  # whole MSD segments only
+    ng = n_groups(b["particles"], b["group_size"])
+    n0 = b["intruders"] if spec_for(scene).intruders else 0
     return Setup(d=d, M=M, chi=ref.chi, chi0=ref.chi0, zeta_star_gaussian=ref.zeta_star,
                  xi2=xi2, params=params, steps_per_block=spb,
                  n_equil=round(b["equilibration"] / se), n_prod=n_prod,
                  blocks_per_segment=bps,
-                 gamma_guess=ref.gamma if ef["thermostat"] else 1.0)
+                 blocks_per_regroup=max(1, round(b["regroup_every"] / se)),
+                 gamma_guess=ref.gamma if ef["thermostat"] else 1.0,
+                 gas_bounds=group_bounds(b["particles"], ng), intr_bounds=group_bounds(n0, ng))
 
 
 def initial_state(scene: Scene, su: Setup) -> dict[str, np.ndarray]:
@@ -89,28 +113,42 @@ def initial_state(scene: Scene, su: Setup) -> dict[str, np.ndarray]:
     the Gaussian-theory T0 = gamma T (n4.1), which shortens the equilibration."""
     b = scene["budget"]
     d, N, N0 = su.d, b["particles"], b["intruders"]
-    G, I = gas_row(d), intruder_row(d)
+    spec = spec_for(scene)
+    G, I = gas_row(d, spec.recollisions), intruder_row(d)
     gen = np.random.default_rng(b["seed"])
     v = gen.standard_normal((N, d))
     v -= v.mean(axis=0)
     v *= math.sqrt(T_TARGET * d * N / np.einsum("ij,ij", v, v))
-    n0 = N0 if spec_for(scene).intruders else 0
+    n0 = N0 if spec.intruders else 0
     v0 = gen.standard_normal((n0, d)) * math.sqrt(su.gamma_guess * T_TARGET / su.M)
     gas = np.zeros((N, G.width))
     gas[:, G.cols("v")] = v
+    if spec.recollisions:
+        gas[:, G.id] = np.arange(N)
+        gas[:, G.last] = -1.0
     intr = np.zeros((n0, I.width))
     intr[:, I.cols("v")] = v0
-    carry = np.zeros(CARRY.width)
-    carry[CARRY.gmax] = GMAX_SIGMAS * math.sqrt(2 * T_TARGET)
-    carry[CARRY.gmax0] = GMAX_SIGMAS * math.sqrt(T_TARGET * (1 + su.gamma_guess / su.M))
-    return {"gas": gas, "intr": intr, "rng": rng_state(b["seed"]), "carry": carry,
-            "counts": np.zeros(COUNTS.width, np.int64),
+    carry = np.zeros((su.groups, CARRY.width))
+    carry[:, CARRY.gmax] = GMAX_SIGMAS * math.sqrt(2 * T_TARGET)
+    carry[:, CARRY.gmax0] = GMAX_SIGMAS * math.sqrt(T_TARGET * (1 + su.gamma_guess / su.M))
+    return {"gas": gas, "intr": intr, "rng": streams(b["seed"], su.groups + 1), "carry": carry,
+            "counts": np.zeros((su.groups, COUNTS.width), np.int64),
             "step": np.int64(0), "block": np.int64(0)}
 
 
 def velocities(st: dict[str, np.ndarray], d: int) -> tuple[np.ndarray, np.ndarray]:
     """Views (gas, intruder) of the velocity columns of the state rows."""
     return st["gas"][:, gas_row(d).cols("v")], st["intr"][:, intruder_row(d).cols("v")]
+
+
+def totals(st: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """(counts summed over the groups, carry with the tallies summed and the majorants
+    maximized over the groups), in the layouts COUNTS and CARRY."""
+    c = st["carry"]
+    carry = c.sum(axis=0)
+    carry[CARRY.gmax] = c[:, CARRY.gmax].max()
+    carry[CARRY.gmax0] = c[:, CARRY.gmax0].max()
+    return st["counts"].sum(axis=0), carry
 
 
 def positions(st: dict[str, np.ndarray], d: int) -> np.ndarray:

@@ -15,7 +15,7 @@ import numpy as np
 from .kernels import KernelSpec
 from .layout import COUNTS
 from .scene import Scene
-from .setup import Setup
+from .setup import Setup, totals
 
 #: Scalars recorded once per block (the time series); "msd" holds one value per sub-ensemble.
 TS_SCALARS = ("t", "T", "T0", "a2", "a2_0", "eloss", "coll_gg", "coll_ig", "gmax", "gmax0")
@@ -46,6 +46,7 @@ class Result:
     a2_intruder_err: float = math.nan
     nu_coll_gas: float = math.nan
     nu_coll_intruder: float = math.nan
+    recollision_fraction: float = math.nan  # only with observables.recollisions
     collisions: int = 0
     acceptance: float = math.nan
     exceedances: int = 0
@@ -59,12 +60,9 @@ class Result:
         return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in out.items()}
 
 
-def temperature_and_a2(v: np.ndarray, m: float) -> tuple[float, float]:
-    """T = m <V^2>/d and a2 = d/(d+2) <V^4>/<V^2>^2 - 1 (velocities already in the gas frame)."""
-    d = v.shape[1]
-    c2 = np.einsum("ij,ij->i", v, v)
-    m2 = c2.mean()
-    m4 = np.dot(c2, c2) / c2.size
+def temperature_and_a2(m2: float, m4: float, m: float, d: int) -> tuple[float, float]:
+    """T = m <V^2>/d and a2 = d/(d+2) <V^4>/<V^2>^2 - 1 from the moments m2 = <V^2>,
+    m4 = <V^4> (velocities in the gas frame)."""
     return float(m * m2 / d), float(d / (d + 2) * m4 / m2**2 - 1.0)
 
 
@@ -133,11 +131,13 @@ def statistics(sc: Scene, su: Setup, spec: KernelSpec, st: dict[str, np.ndarray]
     b, ob = sc["budget"], sc["observables"]
     res = Result(scene=sc.to_dict(), seed=b["seed"], operators=spec.operators,
                  complete=complete, timeseries=arrs, steps=int(st["step"]))
-    c = st["counts"]
+    c, _ = totals(st)
     coll = c[COUNTS.coll_gg] + c[COUNTS.coll_ig]
     res.collisions = int(coll)
     res.acceptance = float(coll / max(1, c[COUNTS.cand_gg] + c[COUNTS.cand_ig]))
     res.exceedances = int(c[COUNTS.exceed_gg] + c[COUNTS.exceed_ig])
+    if spec.recollisions:
+        res.recollision_fraction = float(c[COUNTS.recoll_gg] / max(1, c[COUNTS.coll_gg]))
     res.zeta_star_gaussian = su.zeta_star_gaussian
     ne = su.n_equil
     n = arrs["t"].size

@@ -2,14 +2,18 @@
 
 granseg.dsmc is imported when a figure asks for its points (it compiles kernels, which a
 theory-only figure should not wait for). ``budget`` picks the statistics: "fast" (the default, a few seconds per point; the whole ``reproduce`` in
-minutes) or "paper" (the paper's dt = 2.5e-4/nu and 2e6 particles per species).
+minutes) or "paper" (the paper's dt = 2.5e-4/nu and 2e6 particles per species). Paper-budget
+points checkpoint under :func:`runs_dir` and are resumed (or reused when finished) by the
+next call, with a progress bar and an estimate of the time left on stderr.
 """
 from __future__ import annotations
 
 import json
 import math
 import re
+import sys
 from importlib import resources
+from pathlib import Path
 
 #: Budget overrides (scene keys) per --budget choice; "fast" keeps each point to seconds.
 BUDGETS = {
@@ -38,6 +42,30 @@ def _dsmc():
     return dsmc, None
 
 
+def runs_dir(budget: str) -> Path:
+    """Where paper-budget points keep their checkpoints and results:
+    ``$GRANSEG_CACHE/dsmc_runs/<budget>`` (default ``~/.cache/granseg``)."""
+    from ..dsmc.kernels import cache_dir
+
+    return cache_dir().parent / "dsmc_runs" / budget
+
+
+def _paper_point(dsmc, pt, runs: Path) -> dict:
+    """The summary of one paper-budget point: reused when finished, else resumed."""
+    done = runs / pt.label() / "result.json"
+    if done.is_file():
+        summary = json.loads(done.read_text())
+        if summary.get("scene") == pt.to_dict() and summary.get("complete"):
+            return summary
+    try:
+        res = dsmc.simulate(pt, out=runs, resume=True, progress=True)
+    except ValueError as exc:  # a checkpoint of an older version of the scene
+        if "different scene" not in str(exc):
+            raise
+        res = dsmc.simulate(pt, out=runs, resume=False, progress=True)
+    return res.summary()
+
+
 def points(scene: str, budget: str = "fast", progress=None) -> tuple[list[dict], str | None]:
     """DSMC points of built-in scene ``scene``: (rows, None), or ([], why they are missing).
 
@@ -50,14 +78,25 @@ def points(scene: str, budget: str = "fast", progress=None) -> tuple[list[dict],
     if scene not in names:
         return [], f"DSMC: no built-in scene {scene!r} (built-ins: {', '.join(names) or 'none'})"
     pts = list(dsmc.load_scene(scene, BUDGETS[budget]).points())
+    bar = None
+    if budget == "paper":
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(pts), desc=f"{scene} DSMC points", unit="point", file=sys.stderr)
     rows = []
     for i, pt in enumerate(pts):
-        res = dsmc.simulate(pt, progress=False)
+        if budget == "paper":
+            summary = _paper_point(dsmc, pt, runs_dir(budget))
+            bar.update(1)
+        else:
+            summary = dsmc.simulate(pt, progress=False).summary()
         sy = pt.system()
         rows.append({**{k: float(sy[k]) for k in ("M", "omega", "phi", "alpha", "alpha0")},
-                     **{k: float(getattr(res, k, math.nan)) for k in FIELDS[5:]}})
+                     **{k: _num(summary.get(k)) for k in FIELDS[5:]}})
         if progress is not None:
             progress(i + 1, len(pts))
+    if bar is not None:
+        bar.close()
     return rows, None
 
 
