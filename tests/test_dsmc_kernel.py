@@ -44,6 +44,8 @@ def test_scene_without_an_effect_runs_a_kernel_without_it():
     assert "intr[" not in render(gas_only) and "eloss" not in render(gas_only)
     # alpha = 1: xi^2 = zeta T/m = 0, so the thermostat operator is dropped
     assert "thermostat_kicks" not in spec_for(scene(system={"alpha": 1.0})).operators
+    for spec in (full, free, dilute, boltz, no_d0, gas_only):  # each is valid Python
+        compile(render(spec), spec.key, "exec")
 
 
 def _run_kernel(sc, n_steps):
