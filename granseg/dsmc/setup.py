@@ -30,12 +30,19 @@ def group_bounds(n: int, n_groups: int) -> np.ndarray:
     return np.array([g * n // n_groups for g in range(n_groups + 1)], dtype=np.int64)
 
 
+#: Below this many groups the threads' shares are uneven (5 groups on 2 threads: 3 + 2), so
+#: small systems get at least MIN_GROUPS groups while each keeps MIN_GROUP_SIZE particles.
+MIN_GROUPS, MIN_GROUP_SIZE = 8, 1024
+
+
 def n_groups(particles: int, group_size: int) -> int:
-    """Number of candidate groups: particles / group_size rounded (>= 1, >= 2 particles
-    per group); group_size = 0 means one group (candidates from the whole gas)."""
+    """Number of candidate groups: particles / group_size rounded, at least MIN_GROUPS of
+    >= MIN_GROUP_SIZE particles when the gas allows it, and >= 2 particles per group;
+    group_size = 0 means one group (candidates from the whole gas)."""
     if group_size == 0:
         return 1
-    return max(1, min(particles // 2, round(particles / group_size)))
+    n = max(round(particles / group_size), min(MIN_GROUPS, particles // MIN_GROUP_SIZE))
+    return max(1, min(particles // 2, n))
 
 
 @dataclass(frozen=True)
