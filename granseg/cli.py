@@ -8,6 +8,8 @@
         in granseg/figures/cli.py
     granseg simulate SCENE.toml|NAME [...]      (DSMC; see granseg simulate --help)
         in granseg/dsmc/cli.py
+    granseg cost [SCENE | --M --omega --phi --alpha ...] [--quick] [--out DIR]
+        what accuracy costs in time (granseg/cost.py)
 
 Bad input prints one line ``granseg: error: ...`` and exits with status 2.
 """
@@ -60,6 +62,30 @@ def _coeffs(args: argparse.Namespace) -> int:
             if k == "Lambda" and math.isinf(args.gstar):
                 label = "Lambda/|g*| (|g*| -> inf)"
             print(f"{label:>26} = {v:.12g}")
+    return 0
+
+
+def _add_cost(sub) -> None:
+    from .cost import SCENES
+    p = sub.add_parser("cost", help="what accuracy costs in time: theory orders and DSMC budgets at one point")
+    p.add_argument("scene", nargs="?", default=None, help=f"built-in scene ({', '.join(SCENES)})")
+    p.add_argument("--d", type=int, default=None, help="dimension (2 or 3; default 3)")
+    for k in ("M", "omega", "phi", "alpha", "alpha0"):
+        p.add_argument(f"--{k}", type=float, default=None)
+    p.add_argument("--gstar", type=_gstar, default=None, help="reduced gravity g* <= 0 (default 0)")
+    p.add_argument("--quick", action="store_true", help="a shorter DSMC ladder; reuses stored runs")
+    p.add_argument("--out", default="granseg-cost", help="output directory (default ./granseg-cost)")
+    p.set_defaults(func=_cost)
+
+
+def _cost(args: argparse.Namespace) -> int:
+    from . import cost
+
+    given = {k: getattr(args, k) for k in ("d", "M", "omega", "phi", "alpha", "alpha0", "gstar")}
+    if args.scene is not None and any(v is not None for v in given.values()):
+        raise ValueError("give either a scene name or the parameters (--M --omega --phi --alpha ...), not both")
+    name, point = cost.resolve_point(args.scene, **given)
+    cost.report(point, name, Path(args.out), args.quick)
     return 0
 
 
@@ -122,6 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--json", action="store_true", help="print one JSON object")
     c.set_defaults(func=_coeffs)
     _add_phase(sub)
+    _add_cost(sub)
     figures_cli.add_parser(sub)
     dsmc_cli.add_parser(sub)
     return parser

@@ -1,0 +1,389 @@
+"""What accuracy costs in time at one state point: ``granseg cost``.
+
+For one point (d, M, omega, phi, alpha, alpha0, g*) this measures
+
+* the **theory** in every Sonine order ``granseg.chain.orders(d)`` offers: warm time per
+  evaluation (one scalar call; one point of a vectorised call), cold time (a fresh
+  interpreter: import, numba cache load or JIT, first call), and how far D0*, D*, D^T*
+  and Lambda (4) lie from the highest order and D0* from the longest DSMC run;
+* the **homogeneous DSMC** (gamma, D0*) on a ladder of budgets (particles x duration x
+  time step): wall time, statistical error (one standard error), deviation from the
+  longest run; the time-step bias (dt x 4, x 10) and the finite-N bias (fewer particles,
+  same particles x duration) are separate rows, set against the reference rung of the same
+  statistics, and never folded into an error bar.
+
+The result is a table on stdout, ``cost_<scene>.csv`` and one log-log chart
+``cost_<scene>.png`` (relative error against seconds, every method on it). DSMC rungs run
+through ``granseg.dsmc.simulate`` with checkpoints under ``OUT/runs/<scene>/`` and a ledger
+``OUT/runs/<scene>/ledger.json`` written after every rung, so an interrupted report
+resumes and a repeated one (``--quick`` in particular) reuses what it has.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from . import chain
+from .coefficients import coefficients_and_lambda
+
+#: Built-in scenes: the point where the Sonine orders differ most for D0* (dense, light
+#: intruder) and the fig2 peak of Lambda (phi = 0, g* = 0, alpha = alpha0 = 0.7,
+#: sigma0/sigma = 1.6, M = omega^3: docs/FINDINGS.md F4).
+SCENES: dict[str, dict[str, Any]] = {
+    "sonine-gap": dict(d=3, M=0.125, omega=2.0, phi=0.2, alpha=0.5, alpha0=None, gstar=0.0),
+    "fig2-peak": dict(d=3, M=1.6 ** 3, omega=1.6, phi=0.0, alpha=0.7, alpha0=0.7, gstar=0.0),
+}
+THEORY_FIELDS = ("D0_star", "D_star", "DT_star", "Lambda")
+DT_REF = 2.5e-4  # the paper's time step (1/nu); docs/FINDINGS.md F5
+
+
+@dataclass(frozen=True)
+class Rung:
+    """One DSMC budget: gas particles (= intruders), MSD segments of production, dt."""
+
+    role: str  # "stat" (the ladder), "dt" (time-step bias), "N" (finite-N bias)
+    particles: int
+    segments: int
+    dt: float = DT_REF
+
+    @property
+    def key(self) -> str:
+        return f"{self.role}_N{self.particles}_s{self.segments}_dt{self.dt:g}"
+
+
+def ladder(quick: bool) -> list[Rung]:
+    """The budgets: a x4-cost statistical ladder, and the bias rungs at the statistics of
+    the (2000 particles, 8 segments) rung."""
+    stat = [Rung("stat", 1000, 4), Rung("stat", 2000, 8), Rung("stat", 4000, 16)]
+    if not quick:
+        stat.append(Rung("stat", 8000, 32))
+    bias = [Rung("dt", 2000, 8, 10 * DT_REF), Rung("N", 500, 32)]
+    if not quick:
+        bias += [Rung("dt", 2000, 8, 4 * DT_REF), Rung("N", 250, 64)]
+    return stat + bias
+
+
+def reference_rung() -> Rung:
+    """The rung the bias rungs are compared with (same particles x duration)."""
+    return Rung("stat", 2000, 8)
+
+
+def resolve_point(scene: str | None = None, **given: Any) -> tuple[str, dict[str, Any]]:
+    """(name, point) from a built-in scene name or explicit parameters, validated by the
+    theory's own checks (ValueError naming the parameter and its range)."""
+    if scene is not None:
+        if scene not in SCENES:
+            raise ValueError(f"scene = {scene!r} is not a built-in cost scene; allowed: "
+                             f"{', '.join(SCENES)} (or give --M --omega --phi --alpha)")
+        name, point = scene, dict(SCENES[scene])
+    else:
+        missing = [k for k in ("M", "omega", "phi", "alpha") if given.get(k) is None]
+        if missing:
+            raise ValueError(f"give a scene ({', '.join(SCENES)}) or all of --M --omega --phi "
+                             f"--alpha (missing: {', '.join('--' + m for m in missing)})")
+        point = dict(d=int(given.get("d") or 3), M=float(given["M"]), omega=float(given["omega"]),
+                     phi=float(given["phi"]), alpha=float(given["alpha"]),
+                     alpha0=None if given.get("alpha0") is None else float(given["alpha0"]),
+                     gstar=float(given.get("gstar") or 0.0))
+        name = "point_" + "_".join(f"{k}{v:g}" for k, v in point.items() if v is not None)
+    if not math.isfinite(point["gstar"]):
+        raise ValueError("gstar must be finite for the cost report (Lambda at |g*| -> inf is a "
+                         "limit, not a value to time)")
+    chain.validate(point["d"], point["M"], point["omega"], point["phi"], point["alpha"],
+                   point["alpha0"], point["gstar"], 1)
+    return name, point
+
+
+# ---------------------------------------------------------------------------- theory
+
+def _best_time(fn: Callable[[], Any], calls: int, repeat: int = 5) -> float:
+    """Best-of-`repeat` seconds per call over `calls` calls."""
+    best = math.inf
+    for _ in range(repeat):
+        t = time.perf_counter()
+        for _ in range(calls):
+            fn()
+        best = min(best, (time.perf_counter() - t) / calls)
+    return best
+
+
+_COLD = """
+import time; t0 = time.perf_counter()
+import granseg
+granseg.coefficients_and_lambda(**{kw})
+print(time.perf_counter() - t0)
+"""
+
+
+def cold_time(point: dict[str, Any], order: int) -> float:
+    """Seconds from a fresh interpreter's ``import granseg`` to the first result (import,
+    numba cache load or JIT, one call), measured inside a subprocess."""
+    kw = {k: v for k, v in point.items()} | {"order": order}
+    out = subprocess.run([sys.executable, "-c", _COLD.format(kw=repr(kw))], capture_output=True,
+                         text=True, timeout=600, env=os.environ.copy())
+    if out.returncode != 0:
+        raise OSError(f"cold-start subprocess failed: {out.stderr.strip().splitlines()[-1:]}")
+    return float(out.stdout.strip().splitlines()[-1])
+
+
+def theory(point: dict[str, Any], vector_points: int = 20000) -> list[dict[str, Any]]:
+    """One row per Sonine order: timings and the values of THEORY_FIELDS (and gamma)."""
+    rows = []
+    for order in chain.orders(point["d"]):
+        kw = dict(point, order=order)
+        c, lam = coefficients_and_lambda(**kw)
+        warm = _best_time(lambda: coefficients_and_lambda(**kw), calls=200)
+        vec = {k: (np.full(vector_points, v) if isinstance(v, float) and k != "gstar" else v)
+               for k, v in kw.items()}
+        per_point = _best_time(lambda: coefficients_and_lambda(**vec), calls=1, repeat=3) / vector_points
+        rows.append(dict(order=order, warm_scalar_s=warm, warm_vector_s=per_point,
+                         cold_s=cold_time(point, order), gamma=float(c.gamma),
+                         D0_star=float(c.D0_star), D_star=float(c.D_star),
+                         DT_star=float(c.DT_star), Lambda=float(lam)))
+    top = rows[-1]
+    for r in rows:
+        for f in THEORY_FIELDS:
+            r[f"dev_{f}"] = abs(r[f] - top[f]) / abs(top[f]) if top[f] else math.nan
+    return rows
+
+
+# ---------------------------------------------------------------------------- DSMC
+
+def msd_window(point: dict[str, Any]) -> tuple[float, float]:
+    """(msd_fit_from, msd_segment) for this intruder: the fit starts after >= 8 velocity
+    relaxation times 1/(nu nu_D*) ((n4); docs/DSMC.md) and the segment is 3x that."""
+    _, v = chain.evaluate(point["d"], point["M"], point["omega"], point["phi"], point["alpha"],
+                          point["alpha0"], 0.0, 1)
+    fit = max(0.5, round(8.0 / float(v["nu_D_star"]) * 4) / 4)
+    return fit, 3.0 * fit
+
+
+def rung_scene(point: dict[str, Any], rung: Rung, name: str, seed: int) -> dict[str, Any]:
+    """The scene dict of one rung (a new seed per rung: the rungs are independent)."""
+    fit, seg = msd_window(point)
+    system = {k: point[k] for k in ("d", "M", "omega", "phi", "alpha")}
+    if point["alpha0"] is not None:
+        system["alpha0"] = point["alpha0"]
+    return {"name": f"cost_{name}_{rung.key}", "system": system,
+            "observables": {"gamma": True, "D0": True, "cooling_rate": False, "a2": False,
+                            "msd_segment": seg, "msd_fit_from": fit, "subensembles": 16},
+            "budget": {"particles": rung.particles, "intruders": rung.particles, "dt": rung.dt,
+                       "sample_every": 0.25, "equilibration": 5.0,
+                       "duration": rung.segments * seg, "seed": seed, "batches": 10,
+                       "checkpoint_every": 30.0}}
+
+
+class Ledger:
+    """OUT/runs/<scene>/ledger.json: {rung key: {scene, seconds, result}}, rewritten
+    atomically after every rung."""
+
+    def __init__(self, root: Path) -> None:
+        self.path = root / "ledger.json"
+        self.data: dict[str, Any] = json.loads(self.path.read_text()) if self.path.exists() else {}
+
+    def get(self, key: str, scene: dict[str, Any]) -> dict[str, Any] | None:
+        entry = self.data.get(key)
+        return entry if entry and entry.get("scene") == scene else None
+
+    def put(self, key: str, entry: dict[str, Any]) -> None:
+        self.data[key] = entry
+        tmp = self.path.with_name(self.path.name + ".tmp")
+        tmp.write_text(json.dumps(self.data, indent=1, sort_keys=True))
+        os.replace(tmp, self.path)
+
+
+def _blocks_done(ckpt: Path) -> int:
+    if not ckpt.exists():
+        return 0
+    with np.load(ckpt, allow_pickle=False) as z:
+        return int(z["block"])
+
+
+def dsmc(point: dict[str, Any], name: str, rungs: list[Rung], root: Path,
+         log: Callable[[str], None] = print) -> list[dict[str, Any]]:
+    """Run (or reuse) every rung; one row per rung with its wall seconds and statistics.
+
+    Seconds of a resumed rung are scaled from the blocks this process ran to the whole run.
+    """
+    from .dsmc import simulate
+    from .dsmc.outputs import RunFiles
+    from .dsmc.scene import load_scene
+
+    root.mkdir(parents=True, exist_ok=True)
+    ledger = Ledger(root)
+    rows = []
+    for i, rung in enumerate(rungs):
+        sc = load_scene(rung_scene(point, rung, name, seed=11 + i))
+        sd = sc.to_dict()
+        entry = ledger.get(rung.key, sd)
+        if entry is None:
+            _warm_kernel(sc)
+            files = RunFiles.for_scene(root, sc)
+            done = _blocks_done(files.checkpoint)
+            res = simulate(sc, out=root, resume=True, progress=False)
+            total = int(res.timeseries["t"].size)
+            seconds = res.wall_time * total / max(1, total - done)
+            entry = {"scene": sd, "seconds": seconds, "result": res.summary()}
+            ledger.put(rung.key, entry)
+            log(f"  ran {rung.key}: {seconds:.1f} s")
+        r = entry["result"]
+        rows.append(dict(asdict(rung), key=rung.key, duration=sd["budget"]["duration"],
+                         seconds=entry["seconds"], gamma=r["gamma"], gamma_err=r["gamma_err"],
+                         D0_star=r["D0_star"], D0_star_err=r["D0_star_err"]))
+    return rows
+
+
+_WARMED: set[str] = set()
+
+
+def _warm_kernel(sc) -> None:
+    """Compile (or load) the rung's kernel outside the timed run: JIT is a one-off cost."""
+    from .dsmc.kernels import load, spec_for
+    spec = spec_for(sc)
+    if repr(spec) not in _WARMED:
+        load(spec)
+        _WARMED.add(repr(spec))
+
+
+def compare(rows: list[dict[str, Any]]) -> None:
+    """Add deviations in place: stat rungs from the longest stat rung; bias rungs from the
+    reference rung (with the combined error of the two, so a bias can be read in sigma)."""
+    stat = [r for r in rows if r["role"] == "stat"]
+    longest = max(stat, key=lambda r: r["particles"] * r["segments"])
+    ref = next(r for r in stat if r["key"] == reference_rung().key)
+    for r in rows:
+        base = longest if r["role"] == "stat" else ref
+        for q in ("gamma", "D0_star"):
+            r[f"dev_{q}"] = r[q] - base[q]
+            r[f"dev_{q}_err"] = (math.hypot(r[f"{q}_err"], base[f"{q}_err"])
+                                 if r is not base else 0.0)
+
+
+# ---------------------------------------------------------------------------- report
+
+def report(point: dict[str, Any], name: str, out: Path, quick: bool,
+           log: Callable[[str], None] = print) -> dict[str, Any]:
+    """Measure theory and DSMC, write CSV and PNG, print the table; return everything."""
+    out.mkdir(parents=True, exist_ok=True)
+    log(f"granseg cost {name}: {point}")
+    th = theory(point)
+    rows = dsmc(point, name, ladder(quick), out / "runs" / name, log=log)
+    compare(rows)
+    best = max((r for r in rows if r["role"] == "stat"), key=lambda r: r["particles"] * r["segments"])
+    for t in th:
+        t["dsmc_dev_D0_star"] = (t["D0_star"] - best["D0_star"]) / best["D0_star"]
+    table = pareto(th, rows, best)
+    csv_path = out / f"cost_{name}.csv"
+    _write_csv(csv_path, table)
+    png_path = out / f"cost_{name}.png"
+    chart(table, png_path, name, point)
+    log(format_table(table))
+    log(f"{csv_path}\n{png_path}")
+    return {"point": point, "theory": th, "dsmc": rows, "table": table,
+            "csv": str(csv_path), "png": str(png_path)}
+
+
+def pareto(th: list[dict[str, Any]], rows: list[dict[str, Any]], best: dict[str, Any]) -> list[dict[str, Any]]:
+    """The Pareto table: (method, quantity, seconds, relative error, what the error is).
+
+    Theory: error of D0* against the longest DSMC run (its bias, with the DSMC error as the
+    floor of what can be resolved) and of Lambda against the highest order. DSMC: the
+    statistical error; bias rungs: |deviation| from the reference rung.
+    """
+    out = []
+    for t in th:
+        for timing in ("warm_scalar_s", "warm_vector_s", "cold_s"):
+            lab = {"warm_scalar_s": "warm scalar", "warm_vector_s": "warm vector/pt",
+                   "cold_s": "cold"}[timing]
+            out.append(dict(method=f"Sonine {t['order']} ({lab})", quantity="D0*",
+                            seconds=t[timing], value=t["D0_star"],
+                            rel_error=abs(t["dsmc_dev_D0_star"]),
+                            error_kind=f"|theory - DSMC| (DSMC +- {best['D0_star_err'] / best['D0_star']:.1e})"))
+            if t is not th[-1]:
+                out.append(dict(method=f"Sonine {t['order']} ({lab})", quantity="Lambda",
+                                seconds=t[timing], value=t["Lambda"], rel_error=t["dev_Lambda"],
+                                error_kind=f"|order {t['order']} - order {th[-1]['order']}|"))
+    for r in rows:
+        for q, lab in (("D0_star", "D0*"), ("gamma", "gamma")):
+            tag = f"DSMC N={r['particles']} t={r['duration']:g} dt={r['dt']:g}"
+            if r["role"] == "stat":
+                out.append(dict(method=tag, quantity=lab, seconds=r["seconds"], value=r[q],
+                                rel_error=r[f"{q}_err"] / abs(r[q]),
+                                error_kind=f"stat. (dev. from longest {r[f'dev_{q}'] / abs(r[q]):+.1e})"))
+            else:
+                what = "time-step bias" if r["role"] == "dt" else "finite-N bias"
+                out.append(dict(method=tag, quantity=lab, seconds=r["seconds"], value=r[q],
+                                rel_error=abs(r[f"dev_{q}"]) / abs(r[q]),
+                                error_kind=f"{what} {r[f'dev_{q}'] / abs(r[q]):+.1e} "
+                                           f"+- {r[f'dev_{q}_err'] / abs(r[q]):.1e}"))
+    return out
+
+
+def format_table(table: list[dict[str, Any]]) -> str:
+    lines = [f"{'method':<38} {'qty':<7} {'seconds':>10} {'value':>12} {'rel.err':>9}  what"]
+    for r in table:
+        lines.append(f"{r['method']:<38} {r['quantity']:<7} {r['seconds']:>10.3g} "
+                     f"{r['value']:>12.6g} {r['rel_error']:>9.2e}  {r['error_kind']}")
+    return "\n".join(lines)
+
+
+def _write_csv(path: Path, table: list[dict[str, Any]]) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    with tmp.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(table[0]))
+        w.writeheader()
+        w.writerows(table)
+    os.replace(tmp, path)
+
+
+def chart(table: list[dict[str, Any]], path: Path, name: str, point: dict[str, Any]) -> None:
+    """Log-log relative error against seconds, one marker style per method family."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    groups: dict[str, list[tuple[float, float]]] = {}
+    for r in table:
+        m = r["method"]
+        if m.startswith("Sonine"):
+            fam = f"theory {r['quantity']} ({m.split('(')[1].rstrip(')')})"
+        else:
+            kind = r["error_kind"].split()[0]
+            fam = f"DSMC {r['quantity']} " + ("stat. error" if kind.startswith("stat") else
+                                              r["error_kind"].split(" bias")[0] + " bias")
+        if r["rel_error"] > 0 and math.isfinite(r["rel_error"]):
+            groups.setdefault(fam, []).append((r["seconds"], r["rel_error"]))
+    markers = "osD^v<>px*h"
+    for i, (fam, pts) in enumerate(sorted(groups.items())):
+        x, y = zip(*sorted(pts))
+        ls = "-" if "stat" in fam else "none"
+        ax.plot(x, y, marker=markers[i % len(markers)], ls=ls, label=fam)
+    stat = groups.get("DSMC D0* stat. error")
+    if stat:
+        x0, y0 = stat[0]
+        xs = np.array([x0, max(p[0] for p in stat)])
+        ax.plot(xs, y0 * np.sqrt(x0 / xs), "k:", lw=0.8, label=r"$\propto$ seconds$^{-1/2}$")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("seconds (wall, this machine)")
+    ax.set_ylabel("relative error")
+    ax.set_title(f"{name}: " + ", ".join(f"{k}={v:.4g}" for k, v in point.items()
+                                          if v is not None and k != "d"), fontsize=9)
+    ax.legend(fontsize=7, loc="best")
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    tmp = path.with_name(path.stem + ".tmp.png")
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    os.replace(tmp, path)
