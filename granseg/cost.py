@@ -73,11 +73,6 @@ def ladder(quick: bool) -> list[Rung]:
     return stat + bias
 
 
-def reference_rung() -> Rung:
-    """The rung the bias rungs are compared with (same particles x duration)."""
-    return Rung("stat", 2000, 8)
-
-
 def resolve_point(scene: str | None = None, **given: Any) -> tuple[str, dict[str, Any]]:
     """(name, point) from a built-in scene name or explicit parameters, validated by the
     theory's own checks (ValueError naming the parameter and its range)."""
@@ -259,10 +254,11 @@ def compare(rows: list[dict[str, Any]]) -> None:
     """Add deviations in place: stat rungs from the longest stat rung; bias rungs from the
     reference rung (with the combined error of the two, so a bias can be read in sigma)."""
     stat = [r for r in rows if r["role"] == "stat"]
-    longest = max(stat, key=lambda r: r["particles"] * r["segments"])
-    ref = next(r for r in stat if r["key"] == reference_rung().key)
+    work = lambda r: r["particles"] * r["segments"]  # noqa: E731  (particles x duration)
+    longest = max(stat, key=work)
     for r in rows:
-        base = longest if r["role"] == "stat" else ref
+        same = [s for s in stat if work(s) == work(r) and s["dt"] == DT_REF]
+        base = longest if r["role"] == "stat" else (same[0] if same else longest)
         for q in ("gamma", "D0_star"):
             r[f"dev_{q}"] = r[q] - base[q]
             r[f"dev_{q}_err"] = (math.hypot(r[f"{q}_err"], base[f"{q}_err"])
@@ -272,12 +268,16 @@ def compare(rows: list[dict[str, Any]]) -> None:
 # ---------------------------------------------------------------------------- report
 
 def report(point: dict[str, Any], name: str, out: Path, quick: bool,
-           log: Callable[[str], None] = print) -> dict[str, Any]:
-    """Measure theory and DSMC, write CSV and PNG, print the table; return everything."""
+           log: Callable[[str], None] = print, rungs: list[Rung] | None = None) -> dict[str, Any]:
+    """Measure theory and DSMC, write CSV and PNG, print the table; return everything.
+
+    rungs: the DSMC budgets (default :func:`ladder`); bias rungs are compared with the
+    stat rung of the same particles x segments at the reference dt.
+    """
     out.mkdir(parents=True, exist_ok=True)
     log(f"granseg cost {name}: {point}")
     th = theory(point)
-    rows = dsmc(point, name, ladder(quick), out / "runs" / name, log=log)
+    rows = dsmc(point, name, rungs or ladder(quick), out / "runs" / name, log=log)
     compare(rows)
     best = max((r for r in rows if r["role"] == "stat"), key=lambda r: r["particles"] * r["segments"])
     for t in th:

@@ -54,6 +54,43 @@ def run_stored(sc: dict, path: Path):
     return res.timeseries, res.wall_time
 
 
+#: The estimators compared: (label, batches for gamma, sub-ensembles for D0*). "before" is
+#: the fast budget's (6 batches, 6 sub-ensembles) with the batch count taken as given.
+ESTIMATORS = (("before", 6, 6, False), ("after", 6, 16, True))
+
+
+def estimate(ts: dict, sc: dict, batches: int, K: int, floor: bool) -> dict[str, tuple[float, float]]:
+    """gamma and D0* of one stored run with a given batch count and sub-ensemble count
+    (K divides the recorded sub-ensembles: groups k mod K are merged)."""
+    from granseg.dsmc.scene import load_scene
+    from granseg.dsmc.setup import setup
+    from granseg.dsmc.statistics import batch_mean, batch_ratio, d0_star, production_batches
+    scn = load_scene(sc)
+    su = setup(scn)
+    ne = su.n_equil
+    T, T0, msd = ts["T"][ne:], ts["T0"][ne:], ts["msd"][ne:]
+    nb = production_batches(batches, T.size, su.sample_every) if floor else batches
+    kr = msd.shape[1]
+    msd = msd.reshape(msd.shape[0], kr // K, K).mean(axis=1)
+    T_err = batch_mean(T, nb)[1]
+    d0 = d0_star(msd, T, su.M, su.d, su.sample_every, su.blocks_per_segment,
+                 scn["observables"]["msd_fit_from"], T_err)
+    return {"gamma": batch_ratio(T0, T, nb), "D0_star": d0[:2]}
+
+
+def coverage_report(reps: list[dict], scenes: list[dict], long_ts: dict, long_sc: dict) -> dict:
+    """Coverage and chi^2/dof of gamma and D0* for each estimator of ESTIMATORS, against the
+    long run (evaluated with the final estimator and its own 8 sub-ensembles)."""
+    from granseg.dsmc.statistics import replica_consistency
+    ref = estimate(long_ts, long_sc, 10, 8, True)
+    out = {"reference": {q: list(v) for q, v in ref.items()}}
+    for label, nb, K, floor in ESTIMATORS:
+        est = [estimate(ts, sc, nb, K, floor) for ts, sc in zip(reps, scenes)]
+        out[label] = {q: replica_consistency([e[q][0] for e in est], [e[q][1] for e in est],
+                                             ref[q][0]) for q in ("gamma", "D0_star")}
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--replicas", type=int, default=30)
@@ -62,16 +99,24 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--long-factor", type=int, default=20, help="long run = factor x duration")
     ap.add_argument("--out", default="granseg-runs/coverage")
     args = ap.parse_args(argv)
-    from granseg.dsmc.statistics import coverage_report
     out = Path(args.out)
     for label, system in POINTS.items():
         base = f"{label}_N{args.particles}_t{args.duration:g}"
-        reps = [run_stored(scene(system, args.particles, args.duration, 1000 + i),
-                           out / base / f"seed{1000 + i}.npz")[0] for i in range(args.replicas)]
+        scenes = [scene(system, args.particles, args.duration, 1000 + i)
+                  for i in range(args.replicas)]
+        reps = [run_stored(sc, out / base / f"seed{1000 + i}.npz")[0]
+                for i, sc in enumerate(scenes)]
         long_sc = scene(system, args.particles, args.duration * args.long_factor, 7, K=8)
-        long_ts, wall = run_stored(long_sc, out / base / "long.npz")
-        print(json.dumps({"point": label, **coverage_report(reps, long_ts, long_sc, system)},
-                         indent=1))
+        long_ts, _ = run_stored(long_sc, out / base / "long.npz")
+        rep = coverage_report(reps, scenes, long_ts, long_sc)
+        print(f"{label} (N = {args.particles}, {args.duration:g}/nu, {args.replicas} seeds; "
+              f"reference: {args.long_factor}x longer run)")
+        for est in ("before", "after"):
+            for q in ("gamma", "D0_star"):
+                r = rep[est][q]
+                print(f"  {est:>6} {q:>8}: coverage {r['coverage']:.2f}  chi2/dof "
+                      f"{r['chi2_dof']:.2f}  sd/rms(err) {r['scatter_ratio']:.2f}  "
+                      f"mean {r['mean']:.6g}  reference {r['reference']:.6g}")
     return 0
 
 

@@ -3,6 +3,13 @@
 Errors are one standard error. Time series are strongly correlated sample to sample, so
 every error comes from batch means (contiguous blocks of the production run, each much
 longer than the relaxation times) or from independent sub-ensembles of intruders.
+
+How many batches: an error from B batch means is itself a chi^2 variable with B - 1
+degrees of freedom, so with few batches the error bar is noisy (+-30 % at B = 6) and the
+replicas' chi^2/dof about their mean is inflated to (B-1)/(B-3) (5/3 at B = 6). The batch
+count is therefore at least MIN_BATCHES as long as each batch stays >= BATCH_MIN_TIME
+long (>= 2 integrated correlation times of T, T0 at the paper's points; the replica study
+in docs/FINDINGS.md F2 measured the coverage this gives).
 """
 from __future__ import annotations
 
@@ -16,6 +23,10 @@ from .kernels import KernelSpec
 from .layout import COUNTS
 from .scene import Scene
 from .setup import Setup
+
+#: Batch count floor and the shortest batch (1/nu) it may create (see the module docstring).
+MIN_BATCHES = 20
+BATCH_MIN_TIME = 1.0
 
 #: Scalars recorded once per block (the time series); "msd" holds one value per sub-ensemble.
 TS_SCALARS = ("t", "T", "T0", "a2", "a2_0", "eloss", "coll_gg", "coll_ig", "gmax", "gmax0")
@@ -68,6 +79,13 @@ def temperature_and_a2(v: np.ndarray, m: float) -> tuple[float, float]:
     return float(m * m2 / d), float(d / (d + 2) * m4 / m2**2 - 1.0)
 
 
+def production_batches(requested: int, n_samples: int, sample_every: float) -> int:
+    """Batches for a production run: ``requested`` (budget.batches), raised toward
+    MIN_BATCHES while every batch stays at least BATCH_MIN_TIME long."""
+    fit = int(n_samples * sample_every // BATCH_MIN_TIME)
+    return max(int(requested), min(MIN_BATCHES, fit))
+
+
 def batch_mean(x: np.ndarray, batches: int) -> tuple[float, float]:
     """Mean of a correlated series and its standard error from `batches` batch means."""
     x = np.asarray(x, float)
@@ -111,6 +129,48 @@ def msd_slopes(msd: np.ndarray, t_rel: np.ndarray, segment_of: np.ndarray,
     return np.array(out).reshape(-1, msd.shape[1])
 
 
+def d0_star(msd: np.ndarray, T: np.ndarray, M: float, d: int, sample_every: float,
+            blocks_per_segment: int, fit_from: float,
+            T_err: float = 0.0) -> tuple[float, float, float] | None:
+    """(D0*, its standard error, D_self) from the production samples' sub-ensemble MSDs.
+
+    msd (n, K), T (n,): production samples; complete MSD segments only. Each sub-ensemble's
+    slope, averaged over the segments, gives D_self by d<|dr|^2>/dt = 2 d D_self (E4) and
+    D0* = (m0 nu/T) D_self with nu = sqrt(2T) (E4); the error is the scatter of the K
+    sub-ensembles (independent intruders) with the error of T propagated. None when no
+    complete segment has a fit window.
+    """
+    n = msd.shape[0]
+    k = np.arange(n)
+    seg = k // blocks_per_segment
+    t_rel = (k % blocks_per_segment + 1) * sample_every
+    full = seg < n // blocks_per_segment
+    slopes = msd_slopes(msd[full], t_rel[full], seg[full], fit_from)
+    if not slopes.size:
+        return None
+    Tm = float(np.mean(T))
+    d_self = slopes.mean(axis=0) / (2 * d)  # d<|dr|^2>/dt = 2 d D_self  (E4)
+    dstar = M * math.sqrt(2 * Tm) / Tm * d_self  # D0* = (m0 nu/T) D_self (E4)
+    value = float(dstar.mean())
+    rel = dstar.std(ddof=1) / math.sqrt(dstar.size) / value
+    return value, float(value * math.hypot(rel, 0.5 * T_err / Tm)), float(d_self.mean())
+
+
+def replica_consistency(values: np.ndarray, errors: np.ndarray, reference: float) -> dict[str, float]:
+    """How well independent replicas' error bars describe their scatter.
+
+    coverage: fraction of |value - reference| <= error (one standard error: 0.68 for
+    Gaussian errors, 0.64 for a Student t with 5 degrees of freedom); chi2_dof: sum of
+    ((value - mean)/error)^2 / (R - 1), 1 for honest errors, (nu)/(nu - 2) when each error
+    has nu degrees of freedom; scatter_ratio: sample sd / rms error.
+    """
+    v, e = np.asarray(values, float), np.asarray(errors, float)
+    return {"replicas": int(v.size), "coverage": float(np.mean(np.abs(v - reference) <= e)),
+            "chi2_dof": float(np.sum((v - v.mean()) ** 2 / e ** 2) / (v.size - 1)),
+            "scatter_ratio": float(v.std(ddof=1) / np.sqrt(np.mean(e ** 2))),
+            "mean": float(v.mean()), "reference": float(reference)}
+
+
 def zeta_star_series(eloss: np.ndarray, T: np.ndarray, sample_every: float, N: int,
                      d: int) -> np.ndarray:
     """zeta* per block, zeta = (dE/dt)/((d/2) N T) and zeta* = zeta/nu with nu = sqrt(2T)
@@ -143,8 +203,8 @@ def statistics(sc: Scene, su: Setup, spec: KernelSpec, st: dict[str, np.ndarray]
     n = arrs["t"].size
     if n <= ne:
         return res
-    nb = b["batches"]
     se = su.sample_every
+    nb = production_batches(b["batches"], n - ne, se)
     prod = slice(ne, n)
     T = arrs["T"][prod]
     res.T, res.T_err = batch_mean(T, nb)
@@ -164,18 +224,8 @@ def statistics(sc: Scene, su: Setup, spec: KernelSpec, st: dict[str, np.ndarray]
         coll_ig = arrs["coll_ig"][n - 1] - (arrs["coll_ig"][ne - 1] if ne else 0.0)
         res.nu_coll_intruder = float(coll_ig / (N0 * tprod) / nu)
     if spec.positions and arrs["msd"].shape[0] > ne:
-        k = np.arange(n - ne)
-        bps = su.blocks_per_segment
-        seg = k // bps
-        t_rel = (k % bps + 1) * se
-        full = seg < (n - ne) // bps  # complete segments only
-        slopes = msd_slopes(arrs["msd"][prod][full], t_rel[full], seg[full], ob["msd_fit_from"])
-        if slopes.size:
-            d_self = slopes.mean(axis=0) / (2 * su.d)  # d<|dr|^2>/dt = 2 d D_self  (E4)
-            # D0* = (m0^2 nu/(rho T)) D0 = (m0 nu/T) D_self, with nu = sqrt(2T) (E4)
-            dstar = su.M * nu / res.T * d_self
-            res.D_self = float(d_self.mean())
-            res.D0_star = float(dstar.mean())
-            rel = dstar.std(ddof=1) / math.sqrt(dstar.size) / res.D0_star
-            res.D0_star_err = float(res.D0_star * math.hypot(rel, 0.5 * res.T_err / res.T))
+        d0 = d0_star(arrs["msd"][prod], T, su.M, su.d, se, su.blocks_per_segment,
+                     ob["msd_fit_from"], res.T_err)
+        if d0 is not None:
+            res.D0_star, res.D0_star_err, res.D_self = d0
     return res

@@ -17,7 +17,7 @@ BUDGETS = {
     # collision-sampling error grows like nu_D* dt), so "fast" trims particles and time only.
     "fast": {"budget.particles": 10000, "budget.intruders": 10000, "budget.dt": 2.5e-4,
              "budget.equilibration": 5.0, "budget.duration": 30.0, "budget.batches": 6,
-             "observables.subensembles": 6},
+             "observables.subensembles": 16},
     "paper": {"budget.particles": 2_000_000, "budget.intruders": 2_000_000, "budget.dt": 2.5e-4},
 }
 

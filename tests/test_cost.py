@@ -1,0 +1,85 @@
+"""granseg cost: structure of the report and the physics it must show.
+
+Physics asserted: a DSMC statistical error falls like 1/sqrt(particles x duration) (within a
+factor 2 over a x8 step); the theory's deviation from the top Sonine order is the
+independently recomputed |X[N] - X[top]|/|X[top]| and shrinks toward the top order where
+there are more than two orders; the bias rungs are set against the stat rung with the same
+statistics, and a rerun reuses the stored runs.
+"""
+from __future__ import annotations
+
+import csv
+import math
+
+import pytest
+
+import granseg
+from granseg import cli, cost
+
+TINY = [cost.Rung("stat", 500, 4), cost.Rung("stat", 1000, 16), cost.Rung("dt", 1000, 16, 10 * cost.DT_REF)]
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cost")
+    name, point = cost.resolve_point("sonine-gap")
+    logs: list[str] = []
+    rep = cost.report(point, name, out, quick=True, log=logs.append, rungs=TINY)
+    return out, point, rep, logs
+
+
+def test_report_files_and_rows(tiny):
+    out, point, rep, _ = tiny
+    rows = list(csv.DictReader(open(rep["csv"])))
+    assert {"method", "quantity", "seconds", "value", "rel_error", "error_kind"} <= set(rows[0])
+    orders = granseg.chain.orders(3)
+    assert len(rep["theory"]) == len(orders)
+    assert sum(r["method"].startswith("DSMC") for r in rows) == 2 * len(TINY)
+    assert (out / "cost_sonine-gap.png").stat().st_size > 10_000
+    for t in rep["theory"]:
+        assert 0 < t["warm_vector_s"] < t["warm_scalar_s"] < t["cold_s"]
+
+
+def test_dsmc_error_falls_like_inverse_sqrt_cost(tiny):
+    stat = [r for r in tiny[2]["dsmc"] if r["role"] == "stat"]
+    (a, b) = sorted(stat, key=lambda r: r["particles"] * r["segments"])
+    work = (b["particles"] * b["segments"]) / (a["particles"] * a["segments"])
+    for q in ("gamma", "D0_star"):
+        ratio = (a[f"{q}_err"] / a[q]) / (b[f"{q}_err"] / b[q])
+        assert math.sqrt(work) / 2 < ratio < 2 * math.sqrt(work), (q, ratio)
+    assert b["seconds"] > a["seconds"]
+
+
+def test_bias_rung_is_set_against_the_same_statistics(tiny):
+    rows = {r["key"]: r for r in tiny[2]["dsmc"]}
+    dt, ref = rows[TINY[2].key], rows[TINY[1].key]
+    assert dt["dev_D0_star"] == pytest.approx(dt["D0_star"] - ref["D0_star"])
+    assert dt["dev_D0_star_err"] == pytest.approx(math.hypot(dt["D0_star_err"], ref["D0_star_err"]))
+
+
+def test_theory_deviation_from_top_order(tiny):
+    point, th = tiny[1], tiny[2]["theory"]
+    orders = granseg.chain.orders(3)
+    top = granseg.coefficients(**{k: v for k, v in point.items() if k != "gstar"}, order=orders[-1])
+    for t in th:
+        c = granseg.coefficients(**{k: v for k, v in point.items() if k != "gstar"}, order=t["order"])
+        assert t["dev_D0_star"] == pytest.approx(abs(c.D0_star - top.D0_star) / top.D0_star, rel=1e-9)
+    assert th[0]["dev_D0_star"] > 0.01  # orders 1 and 2 differ by 2.6 % here (FINDINGS F2)
+    if len(th) > 2:
+        assert th[-2]["dev_D0_star"] < th[0]["dev_D0_star"]
+
+
+def test_rerun_reuses_stored_runs(tiny):
+    out, point, _, _ = tiny
+    logs: list[str] = []
+    cost.dsmc(point, "sonine-gap", TINY, out / "runs" / "sonine-gap", log=logs.append)
+    assert not [m for m in logs if "ran" in m]
+
+
+@pytest.mark.parametrize("argv", [["cost", "nope"], ["cost", "--M", "1"],
+                                  ["cost", "--M", "-1", "--omega", "1", "--phi", "0", "--alpha", "1"],
+                                  ["cost", "sonine-gap", "--M", "2"]])
+def test_bad_input_one_line_exit_2(argv, capsys):
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("granseg: error:")
