@@ -62,15 +62,14 @@ class Rung:
 
 
 def ladder(quick: bool) -> list[Rung]:
-    """The budgets: a x4-cost statistical ladder, and the bias rungs at the statistics of
-    the (2000 particles, 8 segments) rung."""
+    """The budgets: a x4-cost statistical ladder, and bias rungs (dt x 10, x 4; fewer
+    particles for longer) at the statistics of one stat rung, which they are compared with."""
     stat = [Rung("stat", 1000, 4), Rung("stat", 2000, 8), Rung("stat", 4000, 16)]
-    if not quick:
-        stat.append(Rung("stat", 8000, 32))
-    bias = [Rung("dt", 2000, 8, 10 * DT_REF), Rung("N", 500, 32)]
-    if not quick:
-        bias += [Rung("dt", 2000, 8, 4 * DT_REF), Rung("N", 250, 64)]
-    return stat + bias
+    if quick:
+        return stat + [Rung("dt", 2000, 8, 10 * DT_REF), Rung("N", 500, 32)]
+    # the full report resolves biases of ~1 %: set against the longest rung's statistics
+    return stat + [Rung("stat", 8000, 32), Rung("dt", 8000, 32, 10 * DT_REF),
+                   Rung("dt", 8000, 32, 4 * DT_REF), Rung("N", 1000, 256)]
 
 
 def resolve_point(scene: str | None = None, **given: Any) -> tuple[str, dict[str, Any]]:
@@ -242,12 +241,14 @@ _WARMED: set[str] = set()
 
 
 def _warm_kernel(sc) -> None:
-    """Compile (or load) the rung's kernel outside the timed run: JIT is a one-off cost."""
-    from .dsmc.kernels import load, spec_for
-    spec = spec_for(sc)
-    if repr(spec) not in _WARMED:
-        load(spec)
-        _WARMED.add(repr(spec))
+    """Compile (or load from numba's cache) the rung's kernel outside the timed run, by one
+    block of the same scene without output: JIT is a one-off cost, not the rung's."""
+    from .dsmc import simulate
+    from .dsmc.kernels import spec_for
+    spec = repr(spec_for(sc))
+    if spec not in _WARMED:
+        simulate(sc, progress=False, max_blocks=1)
+        _WARMED.add(spec)
 
 
 def compare(rows: list[dict[str, Any]]) -> None:
@@ -347,36 +348,56 @@ def _write_csv(path: Path, table: list[dict[str, Any]]) -> None:
 
 
 def chart(table: list[dict[str, Any]], path: Path, name: str, point: dict[str, Any]) -> None:
-    """Log-log relative error against seconds, one marker style per method family."""
+    """Log-log relative error against seconds: theory orders (marker = timing: x warm vector
+    per point, o warm scalar, s cold start; filled D0* against DSMC, open Lambda against the
+    top order), DSMC statistical errors (lines) and DSMC biases (|deviation| +- its error)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7.5, 5))
-    groups: dict[str, list[tuple[float, float]]] = {}
+    timing_marker = {"warm vector/pt": "x", "warm scalar": "o", "cold": "s"}
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    seen: set[str] = set()
+
+    def label(text: str) -> str | None:
+        if text in seen:
+            return None
+        seen.add(text)
+        return text
+
+    stat: dict[str, list[tuple[float, float]]] = {}
     for r in table:
+        x, y = r["seconds"], r["rel_error"]
+        if not (y > 0 and math.isfinite(y)):
+            continue
         m = r["method"]
         if m.startswith("Sonine"):
-            fam = f"theory {r['quantity']} ({m.split('(')[1].rstrip(')')})"
+            order = int(m.split()[1])
+            timing = m.split("(")[1].rstrip(")")
+            c = colors[(order - 1) % len(colors)]
+            if r["quantity"] == "D0*":
+                ax.plot(x, y, timing_marker[timing], color=c, label=label(f"Sonine {order}: D0* vs DSMC"))
+            else:
+                ax.plot(x, y, timing_marker[timing], color=c, mfc="none",
+                        label=label(f"Sonine {order}: Lambda vs top order"))
+        elif r["error_kind"].startswith("stat"):
+            stat.setdefault(r["quantity"], []).append((x, y))
         else:
-            kind = r["error_kind"].split()[0]
-            fam = f"DSMC {r['quantity']} " + ("stat. error" if kind.startswith("stat") else
-                                              r["error_kind"].split(" bias")[0] + " bias")
-        if r["rel_error"] > 0 and math.isfinite(r["rel_error"]):
-            groups.setdefault(fam, []).append((r["seconds"], r["rel_error"]))
-    markers = "osD^v<>px*h"
-    for i, (fam, pts) in enumerate(sorted(groups.items())):
-        x, y = zip(*sorted(pts))
-        ls = "-" if "stat" in fam else "none"
-        ax.plot(x, y, marker=markers[i % len(markers)], ls=ls, label=fam)
-    stat = groups.get("DSMC D0* stat. error")
-    if stat:
-        x0, y0 = stat[0]
-        xs = np.array([x0, max(p[0] for p in stat)])
-        ax.plot(xs, y0 * np.sqrt(x0 / xs), "k:", lw=0.8, label=r"$\propto$ seconds$^{-1/2}$")
+            kind = r["error_kind"].split(" bias")[0]
+            err = float(r["error_kind"].split("+-")[1])
+            ax.errorbar(x, y, yerr=[[min(err, 0.9 * y)], [err]], fmt="^" if kind == "time-step" else "v",
+                        color="0.35" if r["quantity"] == "D0*" else "0.65", capsize=2,
+                        label=label(f"DSMC {r['quantity']}: {kind} bias"))
+    for i, (q, pts) in enumerate(sorted(stat.items())):
+        xs, ys = zip(*sorted(pts))
+        ax.plot(xs, ys, "-D", ms=4, color=colors[(4 + i) % len(colors)], label=f"DSMC {q}: stat. error")
+        ref = np.array([xs[0], xs[-1]])
+        ax.plot(ref, ys[0] * np.sqrt(xs[0] / ref), "k:", lw=0.8,
+                label=label(r"$\propto$ seconds$^{-1/2}$"))
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("seconds (wall, this machine)")
+    ax.set_xlabel("seconds (wall, this machine): x warm vectorised per point, o warm scalar, s cold")
     ax.set_ylabel("relative error")
     ax.set_title(f"{name}: " + ", ".join(f"{k}={v:.4g}" for k, v in point.items()
                                           if v is not None and k != "d"), fontsize=9)

@@ -41,3 +41,29 @@ def test_error_bars_cover_the_long_run(point, tmp_path):
     # the fast budget's old estimator (6 batches taken as given) fails at the heavy intruder
     if point == "M2_a0.5":
         assert rep["before"]["gamma"]["chi2_dof"] > 2.0
+
+
+def test_figure_ratio_error_includes_the_normaliser(tmp_path, monkeypatch):
+    """D0(alpha)/D0(1) from two DSMC values: the error propagates both relative errors, and
+    the alpha = 1 point is exactly 1 with no error (the F2 error bar left out the second)."""
+    import csv
+    import math
+
+    from granseg.figures import diffusion, dsmc_points
+
+    def fake(name, budget="fast", progress=None):
+        rows = []
+        for M in diffusion.PANELS[name]:
+            for a, d0, e in ((0.5, 0.17, 0.0017), (1.0, 0.12, 0.0006)):
+                rows.append(dict(M=M, omega=2.0, phi=0.2, alpha=a, alpha0=a, gamma=1.0,
+                                 gamma_err=0.0, D0_star=d0, D0_star_err=e))
+        return rows, None
+
+    monkeypatch.setattr(dsmc_points, "points", fake)
+    diffusion.build_mu2(tmp_path)
+    rows = [r for r in csv.reader(open(tmp_path / "mu2.csv")) if r and r[0][:1].isdigit()]
+    dsmc = {float(r[2]): (float(r[3]), float(r[4])) for r in rows if r[1] == "DSMC"}
+    ratio, err = dsmc[0.5]
+    assert ratio == pytest.approx(0.17 / 0.12)
+    assert err == pytest.approx(ratio * math.hypot(0.01, 0.005))
+    assert dsmc[1.0] == (1.0, 0.0)

@@ -52,11 +52,15 @@ def _build(name: str, out: Path, budget: str, progress) -> FigureResult:
             err = np.array([r["D0_star_err"] for r in sel])
             if np.isclose(a[-1], 1.0):
                 ref, how = d0[-1], "the DSMC point at alpha = 1"
+                # the normaliser's error enters every ratio but its own (which is exactly 1)
+                rel_ref = np.where(np.isclose(a, 1.0), 0.0, err[-1] / ref)
+                yerr = d0 / ref * np.hypot(np.where(np.isclose(a, 1.0), 0.0, err / d0), rel_ref)
             else:
                 ref = coefficients(3, M, OMEGA, PHI, 1.0, order=best).D0_star
                 how = f"the Sonine-{best} elastic value"
+                yerr = err / ref
             norm_notes.append(f"DSMC M = {M:g} divided by {how}")
-            mine.append(Series("DSMC", a, d0 / ref, yerr=err / ref, panel=panel,
+            mine.append(Series("DSMC", a, d0 / ref, yerr=yerr, panel=panel,
                                style=dict(marker="o", color="C0", mfc="none")))
             for order, label in ((1, SONINE1), (2, SONINE2)):
                 dev = np.max(np.abs(d0 / ref / d0_ratio(M, a, order) - 1))
