@@ -27,6 +27,7 @@ import os
 import subprocess
 import sys
 import time
+import zlib
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Callable
@@ -70,6 +71,16 @@ def ladder(quick: bool) -> list[Rung]:
     # the full report resolves biases of ~1 %: set against the longest rung's statistics
     return stat + [Rung("stat", 8000, 32), Rung("dt", 8000, 32, 10 * DT_REF),
                    Rung("dt", 8000, 32, 4 * DT_REF), Rung("N", 1000, 256)]
+
+
+def rung_seed(rung: Rung) -> int:
+    """A seed fixed by the rung itself, so the quick and full ladders share their common
+    rungs (and their stored runs): the position in the full ladder, then the quick-only
+    rungs; any other rung by a hash of its key."""
+    canon = ladder(False) + [r for r in ladder(True) if r not in ladder(False)]
+    if rung in canon:
+        return 11 + canon.index(rung)
+    return 100 + zlib.crc32(rung.key.encode()) % 100_000
 
 
 def resolve_point(scene: str | None = None, **given: Any) -> tuple[str, dict[str, Any]]:
@@ -216,15 +227,20 @@ def dsmc(point: dict[str, Any], name: str, rungs: list[Rung], root: Path,
     root.mkdir(parents=True, exist_ok=True)
     ledger = Ledger(root)
     rows = []
-    for i, rung in enumerate(rungs):
-        sc = load_scene(rung_scene(point, rung, name, seed=11 + i))
+    for rung in rungs:
+        sc = load_scene(rung_scene(point, rung, name, seed=rung_seed(rung)))
         sd = sc.to_dict()
         entry = ledger.get(rung.key, sd)
         if entry is None:
             _warm_kernel(sc)
             files = RunFiles.for_scene(root, sc)
             done = _blocks_done(files.checkpoint)
-            res = simulate(sc, out=root, resume=True, progress=False)
+            try:
+                res = simulate(sc, out=root, resume=True, progress=False)
+            except ValueError:  # a checkpoint of another scene under this rung's name
+                files.checkpoint.unlink()
+                done = 0
+                res = simulate(sc, out=root, resume=False, progress=False)
             total = int(res.timeseries["t"].size)
             seconds = res.wall_time * total / max(1, total - done)
             entry = {"scene": sd, "seconds": seconds, "result": res.summary()}
@@ -309,11 +325,11 @@ def pareto(th: list[dict[str, Any]], rows: list[dict[str, Any]], best: dict[str,
             out.append(dict(method=f"Sonine {t['order']} ({lab})", quantity="D0*",
                             seconds=t[timing], value=t["D0_star"],
                             rel_error=abs(t["dsmc_dev_D0_star"]),
-                            error_kind=f"|theory - DSMC| (DSMC +- {best['D0_star_err'] / best['D0_star']:.1e})"))
+                            error_kind=f"theory vs longest DSMC (DSMC +- {best['D0_star_err'] / best['D0_star']:.1e})"))
             if t is not th[-1]:
                 out.append(dict(method=f"Sonine {t['order']} ({lab})", quantity="Lambda",
                                 seconds=t[timing], value=t["Lambda"], rel_error=t["dev_Lambda"],
-                                error_kind=f"|order {t['order']} - order {th[-1]['order']}|"))
+                                error_kind=f"order {t['order']} vs order {th[-1]['order']}"))
     for r in rows:
         for q, lab in (("D0_star", "D0*"), ("gamma", "gamma")):
             tag = f"DSMC N={r['particles']} t={r['duration']:g} dt={r['dt']:g}"
