@@ -74,14 +74,18 @@ def spec_for(scene: Scene) -> KernelSpec:
     )
 
 
-def render(spec: KernelSpec) -> str:
-    """The kernel module's source for this spec."""
-    env = jinja2.Environment(
+def environment() -> jinja2.Environment:
+    """The jinja2 environment of the kernel templates (shared fragments in templates/)."""
+    return jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(_TEMPLATES)),
         trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
         undefined=jinja2.StrictUndefined,
     )
-    return env.get_template("kernel.py.j2").render(
+
+
+def render(spec: KernelSpec) -> str:
+    """The kernel module's source for this spec."""
+    return environment().get_template("kernel.py.j2").render(
         key=spec.key, operators=spec.operators, **spec.__dict__)
 
 
@@ -101,12 +105,17 @@ def load(spec: KernelSpec) -> ModuleType:
     process (whose driver may not match them)."""
     if spec in _BY_SPEC:
         return _BY_SPEC[spec]
-    source = render(spec)
+    module = load_source(render(spec))
+    _BY_SPEC[spec] = module
+    return module
+
+
+def load_source(source: str) -> ModuleType:
+    """Write a rendered kernel module (once, atomically, named by its hash) and import it."""
     digest = hashlib.sha256(source.encode()).hexdigest()[:16]
     modname = f"granseg_dsmc_kernel_{digest}"
     with _LOCK:
         if modname in _LOADED:
-            _BY_SPEC[spec] = _LOADED[modname]
             return _LOADED[modname]
         path = cache_dir() / f"{modname}.py"
         if not path.exists() or path.read_text() != source:
@@ -119,5 +128,4 @@ def load(spec: KernelSpec) -> ModuleType:
         spec_.loader.exec_module(module)
         module.SOURCE_PATH = str(path)
         _LOADED[modname] = module
-        _BY_SPEC[spec] = module
         return module

@@ -25,6 +25,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Iterator, Mapping
 
+from . import slab_scene
 from .closures import PHI_MAX
 
 #: Defaults of every section; a key absent here is unknown.
@@ -41,7 +42,10 @@ DEFAULTS: dict[str, dict[str, Any]] = {
         "checkpoint_every": 30.0,
     },
 }
-TOP_LEVEL = {"name", "description", "sweep"} | set(DEFAULTS)
+#: Optional sections of the slab geometry (granseg.dsmc.slab_scene); a scene that names
+#: [geometry] gets all three with their defaults, a homogeneous scene none of them.
+SLAB_DEFAULTS = slab_scene.DEFAULTS
+TOP_LEVEL = {"name", "description", "sweep"} | set(DEFAULTS) | set(SLAB_DEFAULTS)
 SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
 
 #: Upper limits of the run size and the parameter window (see :func:`_validate_point`).
@@ -158,6 +162,11 @@ class Scene:
     description: str = ""
 
     @property
+    def geometry(self) -> str:
+        """'homogeneous', or the slab geometry's kind ('slab', 'periodic')."""
+        return self.spec["geometry"]["kind"] if "geometry" in self.spec else "homogeneous"
+
+    @property
     def is_sweep(self) -> bool:
         return bool(self.sweep)
 
@@ -224,6 +233,15 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
             if key not in defaults:
                 raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
         spec[section] = {**defaults, **dict(given)}
+    if any(k in raw for k in SLAB_DEFAULTS):
+        for section, defaults in SLAB_DEFAULTS.items():
+            given = raw.get(section, {}) or {}
+            if not isinstance(given, Mapping):
+                raise ValueError(f"{section} must be a table")
+            for key in given:
+                if key not in defaults:
+                    raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
+            spec[section] = {**defaults, **dict(given)}
     sweep = dict(raw.get("sweep", {}) or {})
     for k, v in sweep.items():
         if k not in SWEEPABLE:
@@ -241,6 +259,8 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
             trial["budget" if k == "seed" else "system"][k] = val
         if trial["system"]["alpha0"] is None:
             trial["system"]["alpha0"] = trial["system"]["alpha"]
+        if "geometry" in trial:
+            slab_scene.validate(trial)
         _validate_point(trial)
     name = str(raw.get("name", "scene"))
     return Scene(name=name, spec=spec, sweep=sweep, description=str(raw.get("description", "")))
@@ -297,7 +317,7 @@ def _set_dotted(raw: dict[str, Any], key: str, value: Any) -> None:
     if section == "sweep":
         if sub not in SWEEPABLE:
             raise ValueError(f"unknown key 'sweep.{sub}'; sweepable: {sorted(SWEEPABLE)}")
-    elif section not in DEFAULTS or sub not in DEFAULTS[section]:
+    elif section not in (all_ := {**DEFAULTS, **SLAB_DEFAULTS}) or sub not in all_[section]:
         raise ValueError(f"unknown key '{section}.{sub}'")
     raw.setdefault(section, {})
     raw[section][sub] = value

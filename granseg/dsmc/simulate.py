@@ -199,6 +199,10 @@ def simulate(scene: "str | Path | Mapping[str, Any] | Scene", *,
     if sc.is_sweep:
         raise ValueError(f"scene {sc.name!r} declares a sweep over {sorted(sc.sweep)}; "
                          "run it with granseg.dsmc.run_campaign (or the CLI)")
+    if sc.geometry != "homogeneous":  # slab / periodic-z: granseg.dsmc.slab_run
+        from .slab_run import simulate_slab
+        return simulate_slab(sc, out=out, resume=resume, progress=progress,
+                             max_blocks=max_blocks)
     su = setup(sc)
     spec = spec_for(sc)
     kern = load(spec)

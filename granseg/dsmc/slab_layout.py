@@ -1,0 +1,30 @@
+"""Named slots of the slab DSMC's arrays: the template and the Python side read them here.
+
+Particle rows (gas and intruders alike): [v_1 .. v_d, z] with v_d the component along z.
+"""
+from __future__ import annotations
+
+from types import MappingProxyType
+
+
+def _slots(*names: str) -> MappingProxyType:
+    return MappingProxyType({n: i for i, n in enumerate(names)})
+
+
+#: Per-cell state: thermostat strength, NTC majorants and remainders.
+CELL = _slots("xi2", "gmax", "gmax0", "rem_gg", "rem_ig")
+#: Cumulative tallies, one row per plane z = k dz (k = 0..ncell; rows 0 and ncell are the
+#: walls) for eflux, one row per cell for the others.
+TALLY = _slots("eflux", "eloss", "coll_gg", "coll_ig")
+#: Global counters.
+COUNTS = _slots("cand_gg", "cand_ig", "exceed_gg", "exceed_ig", "wall_bottom", "wall_top")
+#: The parameter vector p.
+PARAMS = _slots("dt", "L", "cgg", "cig", "alpha", "alpha0", "mu", "M", "T_bottom", "T_top", "g")
+#: Per-cell sums of one snapshot (sample): gas n, sum v_z, v^2, v_z^2, v^4, v^2 v_z;
+#: intruders n0, sum v0_z, v0^2.
+PROFILE = _slots("n", "vz", "v2", "vz2", "v4", "v2vz", "n0", "v0z", "v02")
+
+
+def template_names() -> dict[str, MappingProxyType]:
+    """The layouts under the names the template uses."""
+    return {"K": CELL, "T": TALLY, "C": COUNTS, "P": PARAMS, "F": PROFILE}

@@ -1,0 +1,584 @@
+"""Run a slab (or periodic-z) scene: set-up, block loop, profiles, Lambda with errors.
+
+Units (docs/DSMC.md, "Slab"): m = sigma = 1, mean number density n_ref = 1, so the mean free
+path of the mean density is lambda_ref = 1/(sqrt(2) B_d); times in 1/nu at (n, T) = (1, 1/2).
+The cross-section A of the slab is fixed by n_ref: A = N/L, a cell's volume A dz.
+
+Each block: ``advance`` (sort, per cell: half kick, interleaved collisions, half kick; free
+flight with the walls), one snapshot ``sample`` of the per-cell sums. The cumulative
+tallies (energy crossing the planes, collisional energy loss, collisions per cell) and the
+snapshot sums are accumulated into ``budget.batches`` contiguous production batches; every
+error is the spread of the batch values (delete-one-batch jackknife for fitted numbers).
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import thermal_diffusion_factor
+from ..reference_state import reference_state
+from . import checkpoint
+from .closures import solid_angle_factor
+from .scene import Scene
+from .simulate import GMAX_SIGMAS, T_TARGET, rng_state
+from .slab_kernels import SlabSpec, load
+from .slab_layout import CELL, COUNTS, PARAMS, PROFILE, TALLY
+
+#: Sonine orders of the theory printed beside the measured Lambda.
+THEORY_ORDERS = (1, 2)
+
+
+def spec_for(scene: Scene) -> SlabSpec:
+    """Which operators the slab scene calls for."""
+    sy, ef, ob, b = scene.system(), scene["effects"], scene["observables"], scene["budget"]
+    return SlabSpec(
+        d=int(sy["d"]),
+        thermostat=bool(ef["thermostat"] and sy["alpha"] < 1.0),
+        intruders=bool(ob["gamma"] and b["intruders"] > 0),
+        gravity=bool(scene["field"]["g"] > 0),
+        walls=scene.geometry == "slab",
+    )
+
+
+@dataclass(frozen=True)
+class SlabSetup:
+    """The numbers a slab scene implies."""
+
+    d: int
+    M: float
+    ncell: int
+    L: float
+    dz: float
+    area: float
+    lam_ref: float
+    params: np.ndarray
+    steps_per_block: int
+    n_equil: int
+    n_prod: int
+    zeta_star: float  # (n5) of the reference state
+    gamma_ref: float  # (n4.1)
+
+
+def setup(scene: Scene) -> SlabSetup:
+    sy, b, geo, w = scene.system(), scene["budget"], scene["geometry"], scene["walls"]
+    d, M, om = int(sy["d"]), sy["M"], sy["omega"]
+    if scene["effects"]["dense"] and sy["phi"] > 0:
+        raise ValueError(f"system.phi = {sy['phi']!r} is invalid; allowed: 0 in the slab "
+                         "(dilute gas: the spatial Enskog collisions are not implemented)")
+    ref = reference_state(d, M, om, 0.0, sy["alpha"], sy["alpha0"])
+    Bd = solid_angle_factor(d)
+    lam = 1.0 / (math.sqrt(2.0) * Bd)
+    L = geo["length"] * lam
+    ncell = geo["cells"]
+    dz = L / ncell
+    N = b["particles"]
+    area = N / L  # n_ref = 1
+    vcell = area * dz
+    dt = b["dt"]
+    sigma12 = 0.5 * (1.0 + om)
+    p = np.zeros(len(PARAMS))
+    p[PARAMS["dt"]] = dt
+    p[PARAMS["L"]] = L
+    p[PARAMS["cgg"]] = 0.5 * Bd * dt / vcell
+    p[PARAMS["cig"]] = Bd * sigma12 ** (d - 1) * dt / vcell
+    p[PARAMS["alpha"]] = sy["alpha"]
+    p[PARAMS["alpha0"]] = sy["alpha0"]
+    p[PARAMS["mu"]] = 1.0 / (1.0 + M)
+    p[PARAMS["M"]] = M
+    p[PARAMS["T_bottom"]] = w["T_bottom"]
+    p[PARAMS["T_top"]] = w["T_top"]
+    p[PARAMS["g"]] = scene["field"]["g"]
+    spb = max(1, round(b["sample_every"] / dt))
+    se = spb * dt
+    return SlabSetup(d=d, M=M, ncell=ncell, L=L, dz=dz, area=area, lam_ref=lam, params=p,
+                     steps_per_block=spb, n_equil=round(b["equilibration"] / se),
+                     n_prod=max(b["batches"], round(b["duration"] / se)),
+                     zeta_star=ref.zeta_star, gamma_ref=ref.gamma)
+
+
+def _initial_profile(scene: Scene, su: SlabSetup) -> tuple[np.ndarray, np.ndarray]:
+    """Cell centres' T and relative density of the starting state: T of the elastic
+    walls' conduction profile and n T uniform (periodic: T = 1/2, n uniform)."""
+    zc = (np.arange(su.ncell) + 0.5) * su.dz
+    if scene.geometry == "periodic":
+        return np.full(su.ncell, T_TARGET), np.ones(su.ncell)
+    w = scene["walls"]
+    # conduction with kappa ~ sqrt(T) and a uniform flux: T^(3/2) linear in z
+    tb, tt = w["T_bottom"] ** 1.5, w["T_top"] ** 1.5
+    T = (tb + (tt - tb) * zc / su.L) ** (2.0 / 3.0)
+    n = 1.0 / T
+    return T, n / n.mean()
+
+
+def initial_state(scene: Scene, su: SlabSetup, spec: SlabSpec) -> dict[str, np.ndarray]:
+    b = scene["budget"]
+    d, N = su.d, b["particles"]
+    N0 = b["intruders"] if spec.intruders else 0
+    gen = np.random.default_rng(b["seed"])
+    Tc, nc = _initial_profile(scene, su)
+    cdf = np.concatenate([[0.0], np.cumsum(nc)])
+    cdf /= cdf[-1]
+
+    def place(n: int, m: float, tfac: float) -> np.ndarray:
+        u = gen.random(n)
+        c = np.clip(np.searchsorted(cdf, u, side="right") - 1, 0, su.ncell - 1)
+        z = (c + gen.random(n)) * su.dz
+        rows = np.empty((n, d + 1))
+        rows[:, :d] = gen.standard_normal((n, d)) * np.sqrt(tfac * Tc[c] / m)[:, None]
+        rows[:, d] = z
+        return rows
+
+    gas = place(N, 1.0, 1.0)
+    intr = place(N0, su.M, su.gamma_ref)
+    cells = np.zeros((su.ncell, len(CELL)))
+    cells[:, CELL["gmax"]] = GMAX_SIGMAS * np.sqrt(2.0 * Tc)
+    cells[:, CELL["gmax0"]] = GMAX_SIGMAS * np.sqrt(Tc * (1.0 + su.gamma_ref / su.M))
+    if spec.thermostat:  # start from (n5) at the initial profile; see _update_thermostat
+        cells[:, CELL["xi2"]] = _xi2_n5(su, nc, Tc)
+    nb = b["batches"]
+    return {
+        "gas": gas, "intr": intr, "rng": rng_state(b["seed"]), "cells": cells,
+        "tally": np.zeros((su.ncell + 1, len(TALLY))),
+        "counts": np.zeros(len(COUNTS), np.int64),
+        "step": np.int64(0), "block": np.int64(0),
+        # production accumulators per batch: snapshot sums, tally increments, samples, time
+        "acc_prof": np.zeros((nb, su.ncell, len(PROFILE))),
+        "acc_tally": np.zeros((nb, su.ncell + 1, len(TALLY))),
+        "acc_n": np.zeros((nb, 2)),  # [samples, time]
+        # the thermostat's measuring window: energy loss, density samples, samples, time
+        "win_loss": np.zeros(su.ncell), "win_n": np.zeros(su.ncell), "win": np.zeros(2),
+    }
+
+
+def _xi2_n5(su: SlabSetup, n: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """xi^2 = zeta T/m with zeta = zeta*(n5) nu, nu = n sigma^(d-1) sqrt(2T/m)."""
+    return su.zeta_star * n * np.sqrt(2.0 * T) * T
+
+
+def _work(su: SlabSetup, st: dict[str, np.ndarray]) -> tuple[tuple[np.ndarray, ...], ...]:
+    """Scratch arrays of the kernel: (cell index, cell offsets) per species, row buffers."""
+    N, N0 = st["gas"].shape[0], st["intr"].shape[0]
+    i = np.int64
+    return ((np.zeros(N, i), np.zeros(su.ncell + 1, i), np.zeros(N0, i),
+             np.zeros(su.ncell + 1, i)), (np.empty_like(st["gas"]), np.empty_like(st["intr"])))
+
+
+def _update_thermostat(scene: Scene, su: SlabSetup, st, blk: int, loss: np.ndarray,
+                       nsum: np.ndarray, tblock: float) -> None:
+    """Local energy balance (slab, equilibration only): xi^2(z) = 2 P(z)/(d N(z) m) from the
+    *measured* collisional loss P of each cell over the current window, so that heating
+    equals cooling cell by cell and the steady heat flux is uniform. The window restarts at
+    1/4 and 1/2 of the equilibration (forgetting the transient); xi^2 is frozen in
+    production. The periodic box keeps xi^2 = zeta*(n5) nu T at n = 1, T = 1/2, as the
+    homogeneous DSMC does (there the local balance would leave T free to wander)."""
+    if scene.geometry != "slab":
+        return
+    if blk in (su.n_equil // 4, su.n_equil // 2):
+        st["win_loss"][:] = 0.0
+        st["win_n"][:] = 0.0
+        st["win"][:] = 0.0
+    st["win_loss"] += loss
+    st["win_n"] += nsum
+    st["win"] += (1.0, tblock)
+    nbar = st["win_n"] / st["win"][0]
+    ok = nbar > 0.5
+    xi2 = st["cells"][:, CELL["xi2"]]
+    xi2[ok] = 2.0 * st["win_loss"][ok] / st["win"][1] / (su.d * nbar[ok])
+
+
+def _remove_drift(st, d: int) -> None:
+    """Periodic box with thermostat: the kicks do not conserve momentum, so the gas mean
+    velocity u random-walks (Var u = xi^2 t/N) and would read as heat; subtract it from both
+    species (a Galilean shift: relative velocities, hence collisions, unchanged), as the
+    homogeneous DSMC does. Between walls the walls hold the frame and nothing is removed."""
+    u = st["gas"][:, :d].mean(axis=0)
+    st["gas"][:, :d] -= u
+    st["intr"][:, :d] -= u
+
+
+def _reposition_intruders(st, su: SlabSetup, seed: int) -> None:
+    """Half-way through the equilibration, put every intruder at the place of a random gas
+    particle (velocity: that particle's, scaled to T0 = gamma T). The gas relaxes to its
+    steady profile by sound and conduction, the tracers only by diffusion, over
+    ~L^2/(pi^2 D); starting them from the relaxed gas profile leaves only the small
+    difference Lambda ln T to relax instead of the whole initial transient."""
+    d = su.d
+    gen = np.random.default_rng([seed, 1])
+    pick = gen.integers(0, st["gas"].shape[0], st["intr"].shape[0])
+    st["intr"][:, d] = st["gas"][pick, d]
+    st["intr"][:, :d] = st["gas"][pick, :d] * math.sqrt(su.gamma_ref / su.M)
+
+
+@dataclass
+class SlabResult:
+    """Statistics of one slab run (one standard error) and its profiles."""
+
+    scene: dict[str, Any]
+    seed: int
+    operators: list[str]
+    complete: bool
+    kernel: str = ""
+    Lambda: float = math.nan
+    Lambda_err: float = math.nan
+    Lambda_status: str = "not measured"
+    curvature: float = math.nan
+    curvature_err: float = math.nan
+    Lambda_theory: dict[str, float] = field(default_factory=dict)
+    T: float = math.nan  # density-weighted mean over the bulk (periodic: the whole box)
+    T_err: float = math.nan
+    gamma: float = math.nan
+    gamma_err: float = math.nan
+    gamma_theory: float = math.nan
+    gstar: float = math.nan
+    gstar_err: float = math.nan
+    dlnT: float = math.nan  # ln T(bottom of bulk) - ln T(top of bulk)
+    lambda_grad_max: float = math.nan  # max over the bulk of lambda |d ln T/dz|
+    bulk: tuple[float, float] = (math.nan, math.nan)  # z range in lambda_ref
+    q_wall_bottom: float = math.nan
+    q_wall_top: float = math.nan
+    q_planes: float = math.nan
+    q_planes_err: float = math.nan
+    q_snapshot: float = math.nan
+    q_snapshot_err: float = math.nan
+    kappa: float = math.nan  # elastic: -q/(sqrt(T) dT/dz) fitted in the bulk
+    kappa_err: float = math.nan
+    nu_coll_gas: float = math.nan  # collisions per particle, units of the local nu
+    nu_coll_intruder: float = math.nan
+    collisions: int = 0
+    acceptance: float = math.nan
+    exceedances: int = 0
+    steps: int = 0
+    wall_time: float = 0.0
+    profiles: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
+
+    def summary(self) -> dict[str, Any]:
+        out = {k: v for k, v in asdict(self).items() if k != "profiles"}
+        return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in out.items()}
+
+
+def _paths(out, scene: Scene) -> dict[str, Path] | None:
+    if out is None:
+        return None
+    root = Path(out) / scene.label()
+    root.mkdir(parents=True, exist_ok=True)
+    return {"root": root, "checkpoint": root / "checkpoint.npz",
+            "csv": root / "profiles.csv", "json": root / "result.json"}
+
+
+def simulate_slab(sc: Scene, *, out=None, resume: bool = False, progress: bool = True,
+                  max_blocks: int | None = None) -> SlabResult:
+    """Run a single-point slab scene (see granseg.dsmc.simulate for the arguments)."""
+    su = setup(sc)
+    spec = spec_for(sc)
+    kern = load(spec)
+    paths = _paths(out, sc)
+    scene_dict = sc.to_dict()
+    if resume and paths and paths["checkpoint"].exists():
+        st = checkpoint.load(paths["checkpoint"], scene_dict)
+    else:
+        st = initial_state(sc, su, spec)
+    work = _work(su, st)
+    prof = np.zeros((su.ncell, len(PROFILE)))
+    p = su.params
+    se = su.steps_per_block * p[PARAMS["dt"]]
+    total = su.n_equil + su.n_prod
+    nb = sc["budget"]["batches"]
+    wall0 = time.perf_counter()
+    last = wall0
+    ran = 0
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=total, initial=int(st["block"]), desc=sc.name, unit="block",
+                   file=sys.stderr, delay=3.0, leave=False)
+    try:
+        while int(st["block"]) < total and (max_blocks is None or ran < max_blocks):
+            blk = int(st["block"])
+            before = st["tally"].copy()
+            step = kern.advance(su.steps_per_block, int(st["step"]), st["gas"], st["intr"],
+                                st["rng"], st["cells"], st["tally"], st["counts"], p, *work)
+            st["step"] = np.int64(step)
+            if not spec.walls and spec.thermostat:
+                _remove_drift(st, su.d)
+            prof[:] = 0.0
+            kern.sample(st["gas"], st["intr"], su.ncell, su.L, prof)
+            inc = st["tally"] - before
+            if blk < su.n_equil:
+                if spec.intruders and blk == su.n_equil // 2:
+                    _reposition_intruders(st, su, sc["budget"]["seed"])
+                if spec.thermostat:
+                    _update_thermostat(sc, su, st, blk, inc[:su.ncell, TALLY["eloss"]],
+                                       prof[:, PROFILE["n"]], se)
+            else:
+                k = (blk - su.n_equil) * nb // su.n_prod
+                st["acc_prof"][k] += prof
+                st["acc_tally"][k] += inc
+                st["acc_n"][k] += (1.0, se)
+            st["block"] = np.int64(blk + 1)
+            ran += 1
+            if bar is not None:
+                bar.update(1)
+            now = time.perf_counter()
+            if paths and now - last > sc["budget"]["checkpoint_every"]:
+                _write_progress(paths, st, scene_dict, sc, su, spec)
+                last = now
+    finally:
+        if bar is not None:
+            bar.close()
+    complete = int(st["block"]) >= total
+    res = statistics(sc, su, spec, st, complete)
+    res.kernel = kern.__name__
+    res.wall_time = time.perf_counter() - wall0
+    if paths:
+        _write_progress(paths, st, scene_dict, sc, su, spec, res)
+        if complete:
+            tmp = paths["json"].with_suffix(".json.tmp")
+            tmp.write_text(json.dumps(res.summary(), indent=2, sort_keys=True))
+            os.replace(tmp, paths["json"])
+    return res
+
+
+# ----------------------------------------------------------------------------------------
+# Statistics
+# ----------------------------------------------------------------------------------------
+def cell_profiles(su: SlabSetup, prof: np.ndarray, tal: np.ndarray, nsamp: float,
+                  tprod: float) -> dict[str, np.ndarray]:
+    """Profiles from summed snapshots (nsamp of them) and tally increments over tprod.
+
+    n, n0 number densities; T = m <(v - u)^2>/d with u along z; T0 likewise with m0 = M;
+    p = n T; pzz = n m <v_z^2>; q_snapshot = (1/2) sum m v^2 v_z / V (cell sample); q_planes
+    the energy crossing each plane per unit area and time; loss the collisional loss power
+    per volume; nu_gg, nu_ig collisions per gas particle / intruder per unit time."""
+    F, d, M = PROFILE, su.d, su.M
+    V = su.area * su.dz
+    N = prof[:, F["n"]]
+    N0 = prof[:, F["n0"]]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        T = (prof[:, F["v2"]] - prof[:, F["vz"]] ** 2 / N) / (d * N)
+        T0 = M * (prof[:, F["v02"]] - prof[:, F["v0z"]] ** 2 / N0) / (d * N0)
+        out = {
+            "n": N / nsamp / V, "n0": N0 / nsamp / V, "T": T, "T0": T0, "gamma": T0 / T,
+            "p": N / nsamp / V * T, "pzz": prof[:, F["vz2"]] / nsamp / V,
+            "q_snapshot": 0.5 * prof[:, F["v2vz"]] / nsamp / V,
+            "a2": d / (d + 2) * (prof[:, F["v4"]] / N) / (prof[:, F["v2"]] / N) ** 2 - 1.0,
+            "q_planes": tal[:, TALLY["eflux"]] / (su.area * tprod),
+            "loss": tal[:-1, TALLY["eloss"]] / (V * tprod),
+            "nu_gg": 2.0 * tal[:-1, TALLY["coll_gg"]] / (N / nsamp) / tprod,
+            "nu_ig": tal[:-1, TALLY["coll_ig"]] / (N0 / nsamp) / tprod,
+        }
+    return out
+
+
+def _fit(x: np.ndarray, y: np.ndarray, deg: int) -> np.ndarray:
+    return np.polynomial.polynomial.polyfit(x - x.mean(), y, deg)
+
+
+def _jackknife(values: np.ndarray) -> float:
+    """Standard error from delete-one-batch values."""
+    k = values.size
+    return float(np.sqrt((k - 1) / k * np.sum((values - values.mean()) ** 2)))
+
+
+def _blocked_error(estimate, P, Tl, An, su: SlabSetup) -> float:
+    """Jackknife error of estimate(profiles) over the batches, re-blocked (pairs of batches
+    merged, Flyvbjerg & Petersen 1989) while at least 8 blocks remain; the largest of these
+    errors is returned, so batches shorter than the slowest relaxation (the diffusive mode
+    of the intruder profile) do not make the error too small."""
+    errs = []
+    while P.shape[0] >= 8 or not errs:
+        k = P.shape[0]
+        tot = (P.sum(0), Tl.sum(0), An.sum(0))
+        vals = np.array([estimate(cell_profiles(su, tot[0] - P[i], tot[1] - Tl[i],
+                                                tot[2][0] - An[i, 0], tot[2][1] - An[i, 1]))
+                         for i in range(k)], dtype=float)
+        errs.append(_jackknife(vals))
+        if k < 16:
+            break
+        h = k // 2 * 2
+        P = P[:h].reshape(k // 2, 2, *P.shape[1:]).sum(1)
+        Tl = Tl[:h].reshape(k // 2, 2, *Tl.shape[1:]).sum(1)
+        An = An[:h].reshape(k // 2, 2, *An.shape[1:]).sum(1)
+    return float(np.nanmax(errs))
+
+
+def statistics(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> SlabResult:
+    b, sy, geo = sc["budget"], sc.system(), sc["geometry"]
+    res = SlabResult(scene=sc.to_dict(), seed=b["seed"], operators=spec.operators,
+                     complete=complete, steps=int(st["step"]))
+    c = st["counts"]
+    coll = st["tally"][:-1, TALLY["coll_gg"]].sum() + st["tally"][:-1, TALLY["coll_ig"]].sum()
+    res.collisions = int(coll)
+    res.acceptance = float(coll / max(1, c[COUNTS["cand_gg"]] + c[COUNTS["cand_ig"]]))
+    res.exceedances = int(c[COUNTS["exceed_gg"]] + c[COUNTS["exceed_ig"]])
+    res.gamma_theory = su.gamma_ref if spec.thermostat else 1.0
+    acc_n = st["acc_n"]
+    used = acc_n[:, 0] > 0
+    if used.sum() < 2:
+        return res
+    P, Tl, An = st["acc_prof"][used], st["acc_tally"][used], acc_n[used]
+    k = P.shape[0]
+    pooled = cell_profiles(su, P.sum(0), Tl.sum(0), An[:, 0].sum(), An[:, 1].sum())
+    per = [cell_profiles(su, P[i], Tl[i], An[i, 0], An[i, 1]) for i in range(k)]
+    prof = dict(pooled)
+    for key in pooled:
+        prof[key + "_err"] = np.std([q[key] for q in per], axis=0, ddof=1) / math.sqrt(k)
+    zc = (np.arange(su.ncell) + 0.5) * su.dz
+    prof["z"] = zc / su.lam_ref
+    prof["z_planes"] = np.arange(su.ncell + 1) * su.dz / su.lam_ref
+    lam = su.lam_ref / pooled["n"]  # local mean free path (n_ref = 1)
+    prof["lambda"] = lam / su.lam_ref
+    res.profiles = prof
+    # collision frequencies per particle in units of the local nu = n sigma^(d-1) sqrt(2T/m)
+    nu_loc = pooled["n"] * np.sqrt(2.0 * pooled["T"])
+    res.nu_coll_gas = float(np.nansum(pooled["nu_gg"] / nu_loc * pooled["n"])
+                            / np.nansum(pooled["n"]))
+    if spec.intruders:
+        res.nu_coll_intruder = float(np.nansum(pooled["nu_ig"] / nu_loc * pooled["n0"])
+                                     / np.nansum(pooled["n0"]))
+    # ---- the bulk: bulk_margin local mean free paths (at the wall cells, where the gas is
+    # rarest nearby) and intruder_margin intruder relaxation lengths from each wall
+    if spec.walls:
+        lo = geo["bulk_margin"] * lam[0]
+        hi = geo["bulk_margin"] * lam[-1]
+        if spec.intruders:
+            ell0 = _intruder_length(pooled, sy, su)
+            lo = max(lo, geo["intruder_margin"] * ell0[0])
+            hi = max(hi, geo["intruder_margin"] * ell0[-1])
+        bulk = (zc >= lo) & (zc <= su.L - hi)
+    else:
+        bulk = np.ones(su.ncell, bool)
+    res.bulk = (float(zc[bulk].min() / su.lam_ref), float(zc[bulk].max() / su.lam_ref)) \
+        if bulk.any() else res.bulk
+    if bulk.sum() < 4:
+        res.Lambda_status = "not measured: the bulk is empty (slab too short for the margins)"
+        return res
+    # ---- heat flux: walls, planes in the bulk, cell snapshots in the bulk
+    if spec.walls:
+        q = pooled["q_planes"]
+        res.q_wall_bottom, res.q_wall_top = float(q[0]), float(q[-1])
+        pb = np.zeros(su.ncell + 1, bool)
+        pb[1:][bulk] = True
+        res.q_planes = float(q[pb].mean())
+        res.q_planes_err = float(np.std([x["q_planes"][pb].mean() for x in per], ddof=1)
+                                 / math.sqrt(k))
+        res.q_snapshot = float(pooled["q_snapshot"][bulk].mean())
+        res.q_snapshot_err = float(np.std([x["q_snapshot"][bulk].mean() for x in per], ddof=1)
+                                   / math.sqrt(k))
+        lnT = np.log(pooled["T"][bulk])
+        res.dlnT = float(lnT[0] - lnT[-1])
+        slope = _fit(zc[bulk], lnT, 1)[1]
+        res.lambda_grad_max = float(np.max(lam[bulk]) * abs(slope))
+
+        def kappa(pr) -> float:
+            # q = -kappa' sqrt(T) dT/dz = -(2/3) kappa' d(T^(3/2))/dz: slope of T^(3/2)
+            s = _fit(zc[bulk], pr["T"][bulk] ** 1.5, 1)[1]
+            return float(-1.5 * pr["q_planes"][pb].mean() / s)
+
+        if not spec.thermostat:
+            res.kappa = kappa(pooled)
+            res.kappa_err = _blocked_error(kappa, P, Tl, An, su)
+    def tmean(pr) -> float:
+        w = pr["n"][bulk]
+        return float(np.sum(w * pr["T"][bulk]) / np.sum(w))
+
+    res.T = tmean(pooled)
+    res.T_err = _blocked_error(tmean, P, Tl, An, su)
+    if spec.intruders:
+        def gam(pr) -> float:
+            w = pr["n0"][bulk]
+            return float(np.sum(w * pr["gamma"][bulk]) / np.sum(w))
+
+        res.gamma = gam(pooled)
+        res.gamma_err = _blocked_error(gam, P, Tl, An, su)
+    if spec.intruders and spec.walls:
+        _fit_lambda(res, pooled, (P, Tl, An), bulk, zc, sc, su)
+    return res
+
+
+def _intruder_length(pr, sy, su: SlabSetup) -> np.ndarray:
+    """The intruder's velocity persistence length sqrt(T0/m0)/nu_v per cell, with nu_v =
+    nu_coll,0 mu (1 + alpha0)/2 its momentum relaxation rate (the mean impulse of a hard-sphere
+    collision is mu (1 + alpha0) g/2): over this length an intruder still remembers the wall."""
+    mu = 1.0 / (1.0 + su.M)
+    nu_v = pr["nu_ig"] * mu * (1.0 + sy["alpha0"]) / 2.0
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ell = np.sqrt(np.abs(pr["T0"]) / su.M) / nu_v
+    ell[~np.isfinite(ell)] = su.L
+    return ell
+
+
+def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabSetup) -> None:
+    """Lambda from (1): -Lambda d ln T = d ln(n0/n), a straight-line fit of ln(n0/n) against
+    ln T over the bulk cells; a significant quadratic term (> 3 standard errors) means the
+    profile is not in the linear-response regime (or not relaxed): then 'not measured'."""
+    sy = sc.system()
+
+    def lin(pr):
+        x, y = np.log(pr["T"][bulk]), np.log(pr["n0"][bulk] / pr["n"][bulk])
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+            return math.nan, math.nan
+        return -_fit(x, y, 1)[1], _fit(x, y, 2)[2]
+
+    def gst(pr):
+        # g* = rho g/(n dT/dz) = m g/(dT/dz), dT/dz from a line through the bulk
+        return sc["field"]["g"] / _fit(zc[bulk], pr["T"][bulk], 1)[1]
+
+    lam, curv = lin(pooled)
+    res.Lambda, res.curvature = float(lam), float(curv)
+    res.Lambda_err = _blocked_error(lambda pr: lin(pr)[0], *batches, su)
+    res.curvature_err = _blocked_error(lambda pr: lin(pr)[1], *batches, su)
+    res.gstar = float(gst(pooled))
+    res.gstar_err = _blocked_error(gst, *batches, su)
+    if not np.isfinite(lam):
+        res.Lambda_status = "not measured: empty cells in the bulk"
+    elif abs(res.curvature) > 3.0 * res.curvature_err:
+        res.Lambda_status = (f"not measured: ln(n0/n) curves against ln T (quadratic term "
+                             f"{res.curvature:.3g} ± {res.curvature_err:.2g})")
+    else:
+        res.Lambda_status = "measured"
+    for order in THEORY_ORDERS:
+        try:
+            res.Lambda_theory[str(order)] = float(thermal_diffusion_factor(
+                d=su.d, M=sy["M"], omega=sy["omega"], phi=0.0, alpha=sy["alpha"],
+                alpha0=sy["alpha0"], gstar=res.gstar if np.isfinite(res.gstar) else 0.0,
+                order=order))
+        except ValueError:
+            pass
+
+
+# ----------------------------------------------------------------------------------------
+# Outputs
+# ----------------------------------------------------------------------------------------
+PROFILE_COLUMNS = ("z", "lambda", "n", "n_err", "n0", "n0_err", "T", "T_err", "T0", "T0_err",
+                   "gamma", "gamma_err", "p", "p_err", "pzz", "pzz_err", "q_snapshot",
+                   "q_snapshot_err", "a2", "a2_err", "loss", "nu_gg", "nu_ig")
+
+
+def _write_progress(paths, st, scene_dict, sc, su, spec, res: SlabResult | None = None) -> None:
+    checkpoint.save(paths["checkpoint"], st, scene_dict)
+    if res is None:
+        res = statistics(sc, su, spec, st, False)
+    pr = res.profiles
+    if not pr:
+        return
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(PROFILE_COLUMNS + ("z_plane_above", "q_planes", "q_planes_err"))
+    for i in range(su.ncell):
+        row = [repr(float(pr[c][i])) for c in PROFILE_COLUMNS]
+        row += [repr(float(pr["z_planes"][i + 1])), repr(float(pr["q_planes"][i + 1])),
+                repr(float(pr["q_planes_err"][i + 1]))]
+        w.writerow(row)
+    tmp = paths["csv"].with_suffix(".csv.tmp")
+    tmp.write_text(buf.getvalue())
+    os.replace(tmp, paths["csv"])

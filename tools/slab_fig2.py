@@ -1,0 +1,143 @@
+"""Lambda measured by the slab DSMC at the points of fig2 (dilute, g* = 0), and D*, D^T*.
+
+    python -m tools.slab_fig2 [--budget fast|long] [--runs DIR] [--data DIR] [--resume]
+                              [--alphas 0.7,0.7 [0.5,0.9]] [--omegas 0.7,1.3,...] [--gravity]
+
+d = 3, phi = 0, M = omega^3 (equal material density), sigma0/sigma = omega in
+{0.7, 1.3, 1.6, 2, 3, 4}. Each point is a slab between diffuse walls (T_bottom = 0.8,
+T_top = 0.25, L = 50 mean free paths, 250 cells) with the local white-noise thermostat
+balancing the measured cooling; Lambda from the fit of ln(n0/n) against ln T in the bulk
+(granseg.dsmc.slab_run). --gravity adds, at omega = 1.6 and 3, two gravity strengths, from
+which D* and D^T* follow with D0* of the homogeneous DSMC (the run of --gravity does that
+homogeneous run too). Results (long budget) go to granseg/data/slab_fig2.{csv,json} after
+every point (scenes and seeds included), resumable; the fast budget writes under --runs only.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from granseg.dsmc import simulate  # noqa: E402
+
+OMEGAS = (0.7, 1.3, 1.6, 2.0, 3.0, 4.0)
+ALPHAS = ((0.7, 0.7), (0.5, 0.9))
+GRAVITY = (0.0, 0.01, 0.02)  # field.g: g* ~ -0.4, -0.8 at these walls
+GRAVITY_OMEGAS = (1.6, 3.0)
+BUDGETS = {
+    "long": {"particles": 25000, "intruders": 25000, "equilibration": 100.0,
+             "duration": 250.0, "batches": 32},
+    "fast": {"particles": 6000, "intruders": 6000, "equilibration": 60.0,
+             "duration": 80.0, "batches": 16},
+}
+
+
+def scene_for(omega: float, alpha: float, alpha0: float, g: float, budget: str,
+              seed: int) -> dict:
+    """One fig2 point in the slab."""
+    return {
+        "name": f"slab_fig2_a{alpha:g}_a0{alpha0:g}_w{omega:g}_g{g:g}_{budget}",
+        "description": "d=3, phi=0, M=omega^3: Lambda (1) in a slab with local energy balance",
+        "system": {"d": 3, "M": omega ** 3, "omega": omega, "phi": 0.0, "alpha": alpha,
+                   "alpha0": alpha0},
+        "effects": {"thermostat": True, "dense": False},
+        "observables": {"gamma": True},
+        "geometry": {"kind": "slab", "length": 50.0, "cells": 250, "bulk_margin": 5.0,
+                     "intruder_margin": 3.0},
+        "walls": {"T_bottom": 0.8, "T_top": 0.25},
+        "field": {"g": g},
+        "budget": {"dt": 0.025, "sample_every": 0.25, "seed": seed, "checkpoint_every": 60.0,
+                   **BUDGETS[budget]},
+    }
+
+
+COLUMNS = ("alpha", "alpha0", "omega", "M", "g", "gstar", "gstar_err", "Lambda", "Lambda_err",
+           "status", "Lambda_sonine1", "Lambda_sonine2", "gamma", "gamma_err", "gamma_theory",
+           "dlnT", "lambda_grad_max", "bulk_lo", "bulk_hi", "seed", "wall_time")
+
+
+def row_of(sc: dict, r) -> dict:
+    sy = sc["system"]
+    return {"alpha": sy["alpha"], "alpha0": sy["alpha0"], "omega": sy["omega"], "M": sy["M"],
+            "g": sc["field"]["g"], "gstar": r.gstar, "gstar_err": r.gstar_err,
+            "Lambda": r.Lambda, "Lambda_err": r.Lambda_err, "status": r.Lambda_status,
+            "Lambda_sonine1": r.Lambda_theory.get("1"), "Lambda_sonine2": r.Lambda_theory.get("2"),
+            "gamma": r.gamma, "gamma_err": r.gamma_err, "gamma_theory": r.gamma_theory,
+            "dlnT": r.dlnT, "lambda_grad_max": r.lambda_grad_max, "bulk_lo": r.bulk[0],
+            "bulk_hi": r.bulk[1], "seed": sc["budget"]["seed"], "wall_time": r.wall_time}
+
+
+def write(rows: list[dict], scenes: list[dict], data: Path, stem: str) -> None:
+    data.mkdir(parents=True, exist_ok=True)
+    with open(data / f"{stem}.csv.tmp", "w", newline="") as fh:
+        w = csv.DictWriter(fh, COLUMNS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if r[k] is None else r[k]) for k in COLUMNS})
+    (data / f"{stem}.csv.tmp").replace(data / f"{stem}.csv")
+    (data / f"{stem}.json.tmp").write_text(json.dumps({"points": rows, "scenes": scenes},
+                                                      indent=1, sort_keys=True))
+    (data / f"{stem}.json.tmp").replace(data / f"{stem}.json")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--budget", choices=sorted(BUDGETS), default="long")
+    ap.add_argument("--runs", default="granseg-runs/slab_fig2")
+    ap.add_argument("--data", default=str(ROOT / "granseg" / "data"))
+    ap.add_argument("--resume", action="store_true")
+    ap.add_argument("--alphas", nargs="+", default=["0.7,0.7"])
+    ap.add_argument("--omegas", default=",".join(f"{w:g}" for w in OMEGAS))
+    ap.add_argument("--gravity", action="store_true",
+                    help="only the gravity series at omega = 1.6, 3 (g = 0.01, 0.02)")
+    args = ap.parse_args(argv)
+    omegas = [float(x) for x in args.omegas.split(",")]
+    pts = []
+    for k, pair in enumerate(args.alphas):
+        a, a0 = (float(x) for x in pair.split(","))
+        gs = GRAVITY[1:] if args.gravity else (0.0,)
+        for g in gs:
+            for w in (GRAVITY_OMEGAS if args.gravity else omegas):
+                pts.append((w, a, a0, g))
+    stem = "slab_fig2_gravity" if args.gravity else "slab_fig2"
+    data = Path(args.data)
+    old = {}
+    if args.budget == "long" and (data / f"{stem}.json").exists():
+        prev = json.loads((data / f"{stem}.json").read_text())
+        old = {json.dumps(s, sort_keys=True): r for s, r in zip(prev["scenes"], prev["points"])}
+    rows, scenes = [], []
+    for i, (w, a, a0, g) in enumerate(pts):
+        seed = 7000 + 100 * int(round(10 * a)) + 10 * int(round(10 * a0)) + i
+        sc = scene_for(w, a, a0, g, args.budget, seed)
+        key = json.dumps(sc, sort_keys=True)
+        if key in old:
+            rows.append(old[key])
+            scenes.append(sc)
+            continue
+        t0 = time.time()
+        r = simulate(sc, out=args.runs, resume=args.resume, progress=True)
+        row = row_of(sc, r)
+        rows.append(row)
+        scenes.append(sc)
+        print(f"omega={w:g} alpha={a:g},{a0:g} g={g:g}: Lambda = {r.Lambda:.4f} ± "
+              f"{r.Lambda_err:.4f} ({r.Lambda_status}); theory 1: {row['Lambda_sonine1']}, "
+              f"2: {row['Lambda_sonine2']}; gamma = {r.gamma:.4f} ± {r.gamma_err:.4f} "
+              f"(theory {r.gamma_theory:.4f}); g* = {r.gstar:.3f}; {time.time() - t0:.0f} s",
+              flush=True)
+        if args.budget == "long":
+            write(rows, scenes, data, stem)
+    if args.budget != "long":
+        write(rows, scenes, Path(args.runs), stem)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
