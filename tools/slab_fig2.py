@@ -7,9 +7,9 @@ d = 3, phi = 0, M = omega^3 (equal material density), sigma0/sigma = omega in
 {0.7, 1.3, 1.6, 2, 3, 4}. Each point is a slab between diffuse walls (T_bottom = 0.8,
 T_top = 0.25, L = 50 mean free paths, 250 cells) with the local white-noise thermostat
 balancing the measured cooling; Lambda from the fit of ln(n0/n) against ln T in the bulk
-(granseg.dsmc.slab_run). --gravity adds, at omega = 1.6 and 3, two gravity strengths, from
-which D* and D^T* follow with D0* of the homogeneous DSMC (the run of --gravity does that
-homogeneous run too). Results (long budget) go to granseg/data/slab_fig2.{csv,json} after
+(granseg.dsmc.slab_run). --gravity runs, at omega = 1.6 (--gravity-omegas), two gravity
+strengths, from which tools/slab_diffusion gets D* and D^T* with D0* of the homogeneous
+DSMC. Results (long budget) go to granseg/data/slab_fig2.{csv,json} after
 every point (scenes and seeds included), resumable; the fast budget writes under --runs only.
 """
 from __future__ import annotations
@@ -30,7 +30,7 @@ from granseg.dsmc import simulate  # noqa: E402
 OMEGAS = (0.7, 1.3, 1.6, 2.0, 3.0, 4.0)
 ALPHAS = ((0.7, 0.7), (0.5, 0.9))
 GRAVITY = (0.0, 0.01, 0.02)  # field.g: g* ~ -0.4, -0.8 at these walls
-GRAVITY_OMEGAS = (1.6, 3.0)
+GRAVITY_OMEGAS = (1.6,)  # --gravity-omegas 1.6,3 for the heavy point too
 BUDGETS = {
     "long": {"particles": 25000, "intruders": 25000, "equilibration": 100.0,
              "duration": 250.0, "batches": 32},
@@ -97,7 +97,8 @@ def main(argv=None) -> int:
     ap.add_argument("--alphas", nargs="+", default=["0.7,0.7"])
     ap.add_argument("--omegas", default=",".join(f"{w:g}" for w in OMEGAS))
     ap.add_argument("--gravity", action="store_true",
-                    help="only the gravity series at omega = 1.6, 3 (g = 0.01, 0.02)")
+                    help="only the gravity series (g = 0.01, 0.02) at --gravity-omegas")
+    ap.add_argument("--gravity-omegas", default=",".join(f"{w:g}" for w in GRAVITY_OMEGAS))
     args = ap.parse_args(argv)
     omegas = [float(x) for x in args.omegas.split(",")]
     pts = []
@@ -105,7 +106,8 @@ def main(argv=None) -> int:
         a, a0 = (float(x) for x in pair.split(","))
         gs = GRAVITY[1:] if args.gravity else (0.0,)
         for g in gs:
-            for w in (GRAVITY_OMEGAS if args.gravity else omegas):
+            for w in ([float(x) for x in args.gravity_omegas.split(",")] if args.gravity
+                      else omegas):
                 pts.append((w, a, a0, g))
     stem = "slab_fig2_gravity" if args.gravity else "slab_fig2"
     data = Path(args.data)
