@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from types import ModuleType
 
 from . import slab_layout
-from .kernels import environment, load_source
+from .kernels import _environment, _import
 
 _BY_SPEC: dict["SlabSpec", ModuleType] = {}
 
@@ -48,13 +48,13 @@ class SlabSpec:
 
 def render(spec: SlabSpec) -> str:
     """The slab kernel module's source for this spec."""
-    return environment().get_template("slab.py.j2").render(
+    return _environment().get_template("slab.py.j2").render(
         key=spec.key, operators=spec.operators, **spec.__dict__,
-        **slab_layout.template_names())
+        **slab_layout.template_names(spec.d))
 
 
 def load(spec: SlabSpec) -> ModuleType:
     """Render, cache and import the slab kernel for spec (once per process)."""
     if spec not in _BY_SPEC:
-        _BY_SPEC[spec] = load_source(render(spec))
+        _BY_SPEC[spec] = _import(render(spec))
     return _BY_SPEC[spec]

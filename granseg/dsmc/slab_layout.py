@@ -25,6 +25,8 @@ PARAMS = _slots("dt", "L", "cgg", "cig", "alpha", "alpha0", "mu", "M", "T_bottom
 PROFILE = _slots("n", "vz", "v2", "vz2", "v4", "v2vz", "n0", "v0z", "v02")
 
 
-def template_names() -> dict[str, MappingProxyType]:
-    """The layouts under the names the template uses."""
-    return {"K": CELL, "T": TALLY, "C": COUNTS, "P": PARAMS, "F": PROFILE}
+def template_names(d: int) -> dict[str, object]:
+    """The layouts under the names the template uses; R is a particle row in the form the
+    shared collision fragment (collide.j2) reads (velocity columns R.v)."""
+    return {"K": CELL, "T": TALLY, "C": COUNTS, "P": PARAMS, "F": PROFILE,
+            "R": {"v": list(range(d)), "z": d}}

@@ -14,9 +14,7 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import math
-import os
 import sys
 import time
 from dataclasses import asdict, dataclass, field
@@ -28,9 +26,10 @@ import numpy as np
 from .. import thermal_diffusion_factor
 from ..reference_state import reference_state
 from . import checkpoint
-from .closures import solid_angle_factor
+from .outputs import RunFiles, _replace, write_result
+from .rng import rng_state
 from .scene import Scene
-from .simulate import GMAX_SIGMAS, T_TARGET, rng_state
+from .setup import GMAX_SIGMAS, T_TARGET, solid_angle_factor
 from .slab_kernels import SlabSpec, load
 from .slab_layout import CELL, COUNTS, PARAMS, PROFILE, TALLY
 
@@ -266,13 +265,8 @@ class SlabResult:
         return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in out.items()}
 
 
-def _paths(out, scene: Scene) -> dict[str, Path] | None:
-    if out is None:
-        return None
-    root = Path(out) / scene.label()
-    root.mkdir(parents=True, exist_ok=True)
-    return {"root": root, "checkpoint": root / "checkpoint.npz",
-            "csv": root / "profiles.csv", "json": root / "result.json"}
+def _profiles_csv(files: RunFiles) -> Path:
+    return files.root / "profiles.csv"
 
 
 def simulate_slab(sc: Scene, *, out=None, resume: bool = False, progress: bool = True,
@@ -281,10 +275,10 @@ def simulate_slab(sc: Scene, *, out=None, resume: bool = False, progress: bool =
     su = setup(sc)
     spec = spec_for(sc)
     kern = load(spec)
-    paths = _paths(out, sc)
+    paths = None if out is None else RunFiles.for_scene(out, sc)
     scene_dict = sc.to_dict()
-    if resume and paths and paths["checkpoint"].exists():
-        st = checkpoint.load(paths["checkpoint"], scene_dict)
+    if resume and paths and paths.checkpoint.exists():
+        st = checkpoint.load(paths.checkpoint, scene_dict)
     else:
         st = initial_state(sc, su, spec)
     work = _work(su, st)
@@ -342,9 +336,7 @@ def simulate_slab(sc: Scene, *, out=None, resume: bool = False, progress: bool =
     if paths:
         _write_progress(paths, st, scene_dict, sc, su, spec, res)
         if complete:
-            tmp = paths["json"].with_suffix(".json.tmp")
-            tmp.write_text(json.dumps(res.summary(), indent=2, sort_keys=True))
-            os.replace(tmp, paths["json"])
+            write_result(paths, res)
     return res
 
 
@@ -565,7 +557,7 @@ PROFILE_COLUMNS = ("z", "lambda", "n", "n_err", "n0", "n0_err", "T", "T_err", "T
 
 
 def _write_progress(paths, st, scene_dict, sc, su, spec, res: SlabResult | None = None) -> None:
-    checkpoint.save(paths["checkpoint"], st, scene_dict)
+    checkpoint.save(paths.checkpoint, st, scene_dict)
     if res is None:
         res = statistics(sc, su, spec, st, False)
     pr = res.profiles
@@ -579,6 +571,4 @@ def _write_progress(paths, st, scene_dict, sc, su, spec, res: SlabResult | None 
         row += [repr(float(pr["z_planes"][i + 1])), repr(float(pr["q_planes"][i + 1])),
                 repr(float(pr["q_planes_err"][i + 1]))]
         w.writerow(row)
-    tmp = paths["csv"].with_suffix(".csv.tmp")
-    tmp.write_text(buf.getvalue())
-    os.replace(tmp, paths["csv"])
+    _replace(_profiles_csv(paths), buf.getvalue())
