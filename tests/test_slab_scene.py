@@ -36,6 +36,7 @@ def _with(**kv):
     ("observables__D0", True, "observables.D0"),
     ("budget__particles", 30, "budget.particles"),
     ("geometry__colour", 1, "geometry.colour"),
+    ("geometry__intruder_start_lambda", 11.0, "geometry.intruder_start_lambda"),
 ])
 def test_bad_slab_input_names_the_key(key, value, match):
     with pytest.raises(ValueError, match=match.replace(".", r"\.")):

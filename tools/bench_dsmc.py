@@ -59,6 +59,30 @@ def kernel_rate(scene: dict, seconds: float) -> float:
     return (coll() - c0) / el
 
 
+def slab_rate(n: int, seconds: float) -> float:
+    """Collisions per CPU-second of the slab kernel at the fig2 point omega = 1.6 (the
+    shipped geometry: L = 50 mean free paths, 250 cells, walls 0.8/0.25, dt = 0.025/nu)."""
+    from granseg.dsmc import slab_run as sr
+    from granseg.figures.slab_lambda import scene_for
+
+    raw = scene_for(1.6, 0.7, 0.7, 0.0, "long", 1)
+    raw["budget"].update(particles=n, intruders=n)
+    sc = load_scene(raw)
+    su, spec = sr.setup(sc), sr.spec_for(sc)
+    st = sr.initial_state(sc, su, spec)
+    k = sr.load(spec)
+    work = sr._work(su, st)
+    args = lambda: (st["gas"], st["intr"], st["rng"], st["cells"], st["tally"],  # noqa: E731
+                    st["counts"], su.params, *work)
+    step = k.advance(200, 0, *args())
+    coll = lambda: float(st["tally"][:, 2:].sum())  # noqa: E731  (coll_gg, coll_ig per cell)
+    c0 = coll()
+    t0 = time.process_time()
+    while time.process_time() - t0 < seconds:
+        step = k.advance(100, step, *args())
+    return (coll() - c0) / (time.process_time() - t0)
+
+
 def baseline_rate(scene: dict, seconds: float) -> float:
     dsmc_baseline_numpy.run(scene, 20)
     steps, coll, el = 50, 0, 0.0
@@ -111,6 +135,14 @@ def main(argv=None) -> int:
         k = kernel_rate(sc, args.seconds)
         b = baseline_rate(sc, args.seconds)
         print(f"{name:55s} {k:14.3g} {b:13.3g} {k / b:7.0f}", flush=True)
+    hom = {"system": {"d": 3, "M": 1.6 ** 3, "omega": 1.6, "phi": 0.0, "alpha": 0.7},
+           "effects": {"dense": False}, "budget": {"particles": args.particles,
+                                                   "intruders": args.particles}}
+    h = kernel_rate(hom, args.seconds)
+    sl = slab_rate(args.particles, args.seconds)
+    print(f"{'homogeneous kernel, dilute, omega = 1.6, M = omega^3':55s} {h:14.3g}")
+    print(f"{'slab kernel, same point (dt = 0.025/nu, 250 cells)':55s} {sl:14.3g} "
+          f"{'':13s} {sl / h:7.2f} (slab / homogeneous)")
     if not args.no_compile:
         (cw, cc), (hw, hc) = compile_times()
         print(f"JIT (import + render + compile + tiny run): cold cache {cw:.1f} s wall / "

@@ -26,40 +26,16 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from granseg.dsmc import simulate  # noqa: E402
+from granseg.figures.slab_lambda import BUDGETS, OMEGAS, scene_for, seed_for  # noqa: E402
 
-OMEGAS = (0.7, 1.3, 1.6, 2.0, 3.0, 4.0)
 ALPHAS = ((0.7, 0.7), (0.5, 0.9))
-GRAVITY = (0.0, 0.01, 0.02)  # field.g: g* ~ -0.4, -0.8 at these walls
+GRAVITY = (0.0, 0.01, 0.02)  # field.g: g* ~ -0.25, -0.5 at these walls
 GRAVITY_OMEGAS = (1.6,)  # --gravity-omegas 1.6,3 for the heavy point too
-BUDGETS = {
-    "long": {"particles": 25000, "intruders": 25000, "equilibration": 100.0,
-             "duration": 250.0, "batches": 32},
-    "fast": {"particles": 6000, "intruders": 6000, "equilibration": 60.0,
-             "duration": 80.0, "batches": 16},
-}
-
-
-def scene_for(omega: float, alpha: float, alpha0: float, g: float, budget: str,
-              seed: int) -> dict:
-    """One fig2 point in the slab."""
-    return {
-        "name": f"slab_fig2_a{alpha:g}_a0{alpha0:g}_w{omega:g}_g{g:g}_{budget}",
-        "description": "d=3, phi=0, M=omega^3: Lambda (1) in a slab with local energy balance",
-        "system": {"d": 3, "M": omega ** 3, "omega": omega, "phi": 0.0, "alpha": alpha,
-                   "alpha0": alpha0},
-        "effects": {"thermostat": True, "dense": False},
-        "observables": {"gamma": True},
-        "geometry": {"kind": "slab", "length": 50.0, "cells": 250, "bulk_margin": 5.0,
-                     "intruder_margin": 3.0},
-        "walls": {"T_bottom": 0.8, "T_top": 0.25},
-        "field": {"g": g},
-        "budget": {"dt": 0.025, "sample_every": 0.25, "seed": seed, "checkpoint_every": 60.0,
-                   **BUDGETS[budget]},
-    }
 
 
 COLUMNS = ("alpha", "alpha0", "omega", "M", "g", "gstar", "gstar_err", "Lambda", "Lambda_err",
-           "status", "Lambda_sonine1", "Lambda_sonine2", "gamma", "gamma_err", "gamma_theory",
+           "status", "Lambda_first", "Lambda_first_err", "Lambda_last", "Lambda_last_err",
+           "curvature", "curvature_err", "Lambda_sonine1", "Lambda_sonine2", "gamma", "gamma_err", "gamma_theory",
            "dlnT", "lambda_grad_max", "bulk_lo", "bulk_hi", "seed", "wall_time")
 
 
@@ -68,6 +44,9 @@ def row_of(sc: dict, r) -> dict:
     return {"alpha": sy["alpha"], "alpha0": sy["alpha0"], "omega": sy["omega"], "M": sy["M"],
             "g": sc["field"]["g"], "gstar": r.gstar, "gstar_err": r.gstar_err,
             "Lambda": r.Lambda, "Lambda_err": r.Lambda_err, "status": r.Lambda_status,
+            "Lambda_first": r.Lambda_first, "Lambda_first_err": r.Lambda_first_err,
+            "Lambda_last": r.Lambda_last, "Lambda_last_err": r.Lambda_last_err,
+            "curvature": r.curvature, "curvature_err": r.curvature_err,
             "Lambda_sonine1": r.Lambda_theory.get("1"), "Lambda_sonine2": r.Lambda_theory.get("2"),
             "gamma": r.gamma, "gamma_err": r.gamma_err, "gamma_theory": r.gamma_theory,
             "dlnT": r.dlnT, "lambda_grad_max": r.lambda_grad_max, "bulk_lo": r.bulk[0],
@@ -117,7 +96,7 @@ def main(argv=None) -> int:
         old = {json.dumps(s, sort_keys=True): r for s, r in zip(prev["scenes"], prev["points"])}
     rows, scenes = [], []
     for i, (w, a, a0, g) in enumerate(pts):
-        seed = 7000 + 100 * int(round(10 * a)) + 10 * int(round(10 * a0)) + i
+        seed = seed_for(a, a0, i)
         sc = scene_for(w, a, a0, g, args.budget, seed)
         key = json.dumps(sc, sort_keys=True)
         if key in old:

@@ -205,15 +205,25 @@ def _remove_drift(st, d: int) -> None:
     st["intr"][:, :d] -= u
 
 
-def _reposition_intruders(st, su: SlabSetup, seed: int) -> None:
-    """Half-way through the equilibration, put every intruder at the place of a random gas
-    particle (velocity: that particle's, scaled to T0 = gamma T). The gas relaxes to its
-    steady profile by sound and conduction, the tracers only by diffusion, over
-    ~L^2/(pi^2 D); starting them from the relaxed gas profile leaves only the small
-    difference Lambda ln T to relax instead of the whole initial transient."""
+def _reposition_intruders(st, su: SlabSetup, seed: int, prof: np.ndarray,
+                          lam0: float) -> None:
+    """Half-way through the equilibration, put every intruder at the place of a gas
+    particle (velocity: that particle's, scaled to T0 = gamma T), drawn with weight
+    T(z)^(-lam0) (T of the current snapshot's cell), so that n0 ~ n T^(-lam0). The gas
+    relaxes to its steady profile by sound and conduction, the tracers only by diffusion,
+    over ~L^2/(pi^2 D) (~50-150/nu for heavy intruders in the shipped slab): starting them
+    from the relaxed gas profile tilted by a guess lam0 of Lambda leaves only the error of
+    the guess to relax. Whether it has relaxed is tested on the production run (the
+    Lambda of its first and last thirds, see _fit_lambda)."""
     d = su.d
     gen = np.random.default_rng([seed, 1])
-    pick = gen.integers(0, st["gas"].shape[0], st["intr"].shape[0])
+    F = PROFILE
+    with np.errstate(invalid="ignore", divide="ignore"):
+        Tc = (prof[:, F["v2"]] - prof[:, F["vz"]] ** 2 / prof[:, F["n"]]) / (d * prof[:, F["n"]])
+    Tc = np.where(np.isfinite(Tc) & (Tc > 0), Tc, np.nanmean(Tc[Tc > 0]))
+    cell = np.minimum((st["gas"][:, d] / su.dz).astype(np.int64), su.ncell - 1)
+    w = Tc[cell] ** (-lam0)
+    pick = gen.choice(st["gas"].shape[0], st["intr"].shape[0], p=w / w.sum())
     st["intr"][:, d] = st["gas"][pick, d]
     st["intr"][:, :d] = st["gas"][pick, :d] * math.sqrt(su.gamma_ref / su.M)
 
@@ -232,6 +242,10 @@ class SlabResult:
     Lambda_status: str = "not measured"
     curvature: float = math.nan
     curvature_err: float = math.nan
+    Lambda_first: float = math.nan  # Lambda of the first and last thirds of the production
+    Lambda_first_err: float = math.nan
+    Lambda_last: float = math.nan
+    Lambda_last_err: float = math.nan
     Lambda_theory: dict[str, float] = field(default_factory=dict)
     T: float = math.nan  # density-weighted mean over the bulk (periodic: the whole box)
     T_err: float = math.nan
@@ -309,7 +323,8 @@ def simulate_slab(sc: Scene, *, out=None, resume: bool = False, progress: bool =
             inc = st["tally"] - before
             if blk < su.n_equil:
                 if spec.intruders and blk == su.n_equil // 2:
-                    _reposition_intruders(st, su, sc["budget"]["seed"])
+                    _reposition_intruders(st, su, sc["budget"]["seed"], prof,
+                                          sc["geometry"]["intruder_start_lambda"])
                 if spec.thermostat:
                     _update_thermostat(sc, su, st, blk, inc[:su.ncell, TALLY["eloss"]],
                                        prof[:, PROFILE["n"]], se)
@@ -511,8 +526,10 @@ def _intruder_length(pr, sy, su: SlabSetup) -> np.ndarray:
 
 def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabSetup) -> None:
     """Lambda from (1): -Lambda d ln T = d ln(n0/n), a straight-line fit of ln(n0/n) against
-    ln T over the bulk cells; a significant quadratic term (> 3 standard errors) means the
-    profile is not in the linear-response regime (or not relaxed): then 'not measured'."""
+    ln T over the bulk cells. 'Not measured' when the intruder profile is still relaxing
+    (the Lambda of the first and last thirds of the production differ by > 3 standard
+    errors) or when a quadratic term is significant (> 3 standard errors: not linear
+    response, or not relaxed)."""
     sy = sc.system()
 
     def lin(pr):
@@ -531,8 +548,22 @@ def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabS
     res.curvature_err = _blocked_error(lambda pr: lin(pr)[1], *batches, su)
     res.gstar = float(gst(pooled))
     res.gstar_err = _blocked_error(gst, *batches, su)
+    P, Tl, An = batches
+    k3 = P.shape[0] // 3
+    if k3 >= 2:
+        parts = []
+        for sl in (slice(0, k3), slice(P.shape[0] - k3, P.shape[0])):
+            p3, t3, a3 = P[sl], Tl[sl], An[sl]
+            pr3 = cell_profiles(su, p3.sum(0), t3.sum(0), a3[:, 0].sum(), a3[:, 1].sum())
+            parts.append((lin(pr3)[0], _blocked_error(lambda pr: lin(pr)[0], p3, t3, a3, su)))
+        (res.Lambda_first, res.Lambda_first_err), (res.Lambda_last, res.Lambda_last_err) = parts
+    drift = res.Lambda_last - res.Lambda_first
+    drift_err = math.hypot(res.Lambda_first_err, res.Lambda_last_err)
     if not np.isfinite(lam):
         res.Lambda_status = "not measured: empty cells in the bulk"
+    elif abs(drift) > 3.0 * drift_err:
+        res.Lambda_status = (f"not measured: not relaxed (Lambda drifts by {drift:.3g} ± "
+                             f"{drift_err:.2g} from the first to the last third)")
     elif abs(res.curvature) > 3.0 * res.curvature_err:
         res.Lambda_status = (f"not measured: ln(n0/n) curves against ln T (quadratic term "
                              f"{res.curvature:.3g} ± {res.curvature_err:.2g})")

@@ -5,7 +5,9 @@
                 paths lambda_ref = 1/(sqrt(2) B_d n_ref sigma^(d-1)) of the mean density
                 n_ref = 1; cells along z; bulk_margin: the measured bulk starts this many
                 local mean free paths (at the rarest gas) from each wall;
-                intruder_margin: ... and this many intruder relaxation lengths
+                intruder_margin: ... and this many intruder relaxation lengths;
+                intruder_start_lambda: half-way through the equilibration the intruders
+                are redistributed as n0 ~ n T^(-value) (a guess of Lambda; 0 = the gas)
     [walls]     T_bottom > T_top (units m = 1, T = 1/2 is the homogeneous code's target)
     [field]     g >= 0: gravitational acceleration along -z (both species)
 
@@ -18,7 +20,7 @@ from typing import Any, Mapping
 
 DEFAULTS: dict[str, dict[str, Any]] = {
     "geometry": {"kind": "slab", "length": 60.0, "cells": 300, "bulk_margin": 5.0,
-                 "intruder_margin": 3.0},
+                 "intruder_margin": 3.0, "intruder_start_lambda": 0.0},
     "walls": {"T_bottom": 0.7, "T_top": 0.35},
     "field": {"g": 0.0},
 }
@@ -48,6 +50,9 @@ def validate(spec: Mapping[str, Mapping[str, Any]]) -> None:
            g["cells"])
     for k in ("bulk_margin", "intruder_margin"):
         _check(_finite(g[k]) and g[k] >= 0, f"geometry.{k}", "a finite number >= 0", g[k])
+    _check(_finite(g["intruder_start_lambda"]) and abs(g["intruder_start_lambda"]) <= 10,
+           "geometry.intruder_start_lambda", "a finite number in [-10, 10]",
+           g["intruder_start_lambda"])
     for k in ("T_bottom", "T_top"):
         _check(_finite(w[k]) and 1e-3 <= w[k] <= 1e3, f"walls.{k}",
                "a finite number in [1e-3, 1e3]", w[k])

@@ -1,10 +1,11 @@
 """The paper's figures, each as a PNG and a CSV of every plotted series.
 
     make(name, out, budget="fast") -> FigureResult       one figure
-    NAMES                                                 the nine figure labels, paper order
+    NAMES                                                 the figure labels, paper order
 
 Figure labels are the paper's: ``fign1``, ``fign2`` (temperature ratio), ``mu2``, ``mu15``
-(D0 vs DSMC), ``fig2`` (dilute Lambda), ``fig3``-``fig6`` (BNE/RBNE phase diagrams).
+(D0 vs DSMC), ``fig2`` (dilute Lambda), ``fig2-dsmc`` (fig2's Lambda measured by the slab
+DSMC, beyond the paper), ``fig3``-``fig6`` (BNE/RBNE phase diagrams).
 A series the code cannot compute yet (second Sonine order, DSMC) is named as missing
 on the plot, in the CSV header and in the result's status ("partial"), never an error.
 """
@@ -14,7 +15,7 @@ import time
 from pathlib import Path
 from typing import Callable
 
-from . import diffusion, dilute_lambda, phase, temperature
+from . import diffusion, dilute_lambda, phase, slab_lambda, temperature
 from ._common import FigureResult
 from .dsmc_points import check_budget
 
@@ -25,6 +26,8 @@ REGISTRY: dict[str, tuple[Callable[..., FigureResult], str]] = {
     "mu2": (diffusion.build_mu2, "D0(alpha)/D0(1), M = 1/8 and 2: Sonine 1, 2 and DSMC"),
     "mu15": (diffusion.build_mu15, "D0(alpha)/D0(1), M = 1/5 and 1/2: Sonine 1, 2 and DSMC"),
     "fig2": (dilute_lambda.build_fig2, "Lambda (second Sonine) vs omega, phi = 0, g* = 0, M = omega^3"),
+    "fig2-dsmc": (slab_lambda.build_fig2_dsmc,
+                  "Lambda vs omega measured by the slab DSMC over the Sonine 1, 2 curves"),
     "fig3": (phase.build_fig3, "phase diagram phi = 0.1, g* = 0, alpha = 0.8"),
     "fig4": (phase.build_fig4, "phase diagram phi = 0.5, g* = 0, alpha = 0.8"),
     "fig5": (phase.build_fig5, "phase diagram phi = 0.2, |g*| -> inf, alpha = 0.9"),

@@ -1,0 +1,142 @@
+"""Figure ``fig2-dsmc``: fig2's Lambda(sigma0/sigma) measured by the slab DSMC.
+
+d = 3, phi = 0, g* = 0, M = omega^3, (alpha, alpha0) = (0.7, 0.7) (and (0.5, 0.9) where
+data exist): DSMC points with one-standard-error bars over the first and second Sonine
+curves. Budget "paper": the stored long runs (budget "long" of the tool) (granseg/data/slab_fig2.csv, made by
+``python -m tools.slab_fig2``); budget "fast": the same points re-run with 6000 + 6000
+particles and shorter runs (a few minutes in all; errors ~3x larger), drawn beside the
+stored ones. Points the simulator reports as not measured (not relaxed, curved profile)
+are drawn open and named in the CSV.
+"""
+from __future__ import annotations
+
+import csv
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from .. import thermal_diffusion_factor
+from ._common import SONINE1, SONINE2, FigureResult, Series, agg_figure, draw, finish, has_order, \
+    note_missing, order_missing
+from .dilute_lambda import CASES, lambda_curves
+from .dsmc_points import check_budget
+
+OMEGAS = (0.7, 1.3, 1.6, 2.0, 3.0, 4.0)
+#: Per-budget run sizes of one point (see docs/DSMC.md, "Sizes").
+BUDGETS = {
+    "long": {"particles": 25000, "intruders": 25000, "equilibration": 150.0,
+              "duration": 250.0, "batches": 32},
+    "fast": {"particles": 6000, "intruders": 6000, "equilibration": 100.0,
+             "duration": 100.0, "batches": 16},
+}
+
+
+def scene_for(omega: float, alpha: float, alpha0: float, g: float, budget: str,
+              seed: int) -> dict:
+    """One fig2 point in the slab. The intruders start (half-way through the equilibration)
+    from n0 ~ n T^(-Lambda[2]), the second Sonine's Lambda at g* = 0: heavy intruders relax
+    diffusively over ~50-150/nu, so a start near the answer shortens the equilibration; the
+    production run's first-vs-last-third test reports a point as not relaxed otherwise."""
+    guess = round(float(thermal_diffusion_factor(
+        d=3, M=omega ** 3, omega=omega, phi=0.0, alpha=alpha, alpha0=alpha0, order=2)), 4)
+    return {
+        "name": f"slab_fig2_a{alpha:g}_a0{alpha0:g}_w{omega:g}_g{g:g}_{budget}",
+        "description": "d=3, phi=0, M=omega^3: Lambda (1) in a slab with local energy balance",
+        "system": {"d": 3, "M": omega ** 3, "omega": omega, "phi": 0.0, "alpha": alpha,
+                   "alpha0": alpha0},
+        "effects": {"thermostat": True, "dense": False},
+        "observables": {"gamma": True},
+        "geometry": {"kind": "slab", "length": 50.0, "cells": 250, "bulk_margin": 5.0,
+                     "intruder_margin": 3.0, "intruder_start_lambda": guess},
+        "walls": {"T_bottom": 0.8, "T_top": 0.25},
+        "field": {"g": g},
+        "budget": {"dt": 0.025, "sample_every": 0.25, "seed": seed, "checkpoint_every": 60.0,
+                   **BUDGETS[budget]},
+    }
+
+
+def seed_for(alpha: float, alpha0: float, index: int) -> int:
+    return 7000 + 100 * int(round(10 * alpha)) + 10 * int(round(10 * alpha0)) + index
+
+
+def stored_points() -> list[dict]:
+    """Rows of granseg/data/slab_fig2.csv (empty if absent)."""
+    path = resources.files("granseg") / "data" / "slab_fig2.csv"
+    if not path.is_file():
+        return []
+    with path.open() as fh:
+        return [{k: (v if k == "status" else (float(v) if v else np.nan)) for k, v in r.items()}
+                for r in csv.DictReader(fh)]
+
+
+def fast_points(progress=None) -> list[dict]:
+    """Run the fast budget at (0.7, 0.7) (one process, a few minutes)."""
+    from ..dsmc import simulate
+
+    rows = []
+    for i, w in enumerate(OMEGAS):
+        r = simulate(scene_for(w, 0.7, 0.7, 0.0, "fast", seed_for(0.7, 0.7, i)), progress=False)
+        rows.append({"alpha": 0.7, "alpha0": 0.7, "omega": w, "Lambda": r.Lambda,
+                     "Lambda_err": r.Lambda_err, "status": r.Lambda_status})
+        if progress:
+            progress(i + 1, len(OMEGAS))
+    return rows
+
+
+def build_fig2_dsmc(out: Path, budget: str = "fast", progress=None) -> FigureResult:
+    res = FigureResult("fig2-dsmc")
+    styles = {CASES[0]: "-", CASES[1]: "--"}
+    colors = {CASES[0]: "C0", CASES[1]: "C3"}
+    series = []
+    orders = [o for o in (1, 2) if has_order(o)]
+    res.missing += [order_missing(o) for o in (1, 2) if o not in orders]
+    for order in orders:
+        for (a, a0), (w, lam) in lambda_curves(order).items():
+            name = SONINE2 if order == 2 else SONINE1
+            series.append(Series(f"{name}, alpha = {a:g}, alpha0 = {a0:g}", w, lam,
+                                 style=dict(color="k" if order == 2 else "0.6",
+                                            lw=1.0 if order == 2 else 0.8, ls=styles[(a, a0)])))
+    check_budget(budget)
+    sets = [("DSMC long run (stored)", stored_points())]
+    if budget == "fast":
+        sets.append(("DSMC fast budget", fast_points(progress)))
+    if not sets[0][1]:
+        res.missing.append("DSMC long run: granseg/data/slab_fig2.csv absent "
+                           "(python -m tools.slab_fig2)")
+    for label, rows in sets:
+        for case in CASES:
+            pts = [r for r in rows if (r["alpha"], r["alpha0"]) == case]
+            for ok in (True, False):
+                sel = [r for r in pts if (r["status"] == "measured") == ok]
+                if not sel:
+                    continue
+                c = colors[case]
+                mk = "o" if label.startswith("DSMC long") else "s"
+                series.append(Series(
+                    f"{label}, alpha = {case[0]:g}, alpha0 = {case[1]:g}"
+                    + ("" if ok else " (not measured: not relaxed or curved)"),
+                    np.array([r["omega"] for r in sel]), np.array([r["Lambda"] for r in sel]),
+                    yerr=np.array([r["Lambda_err"] for r in sel]),
+                    style=dict(color=c, marker=mk, ms=4, mfc=c if ok else "none")))
+                if ok:
+                    for r in sel:
+                        res.numbers[f"{label} omega={r['omega']:g} alpha={case[0]:g}"] = (
+                            float(r["Lambda"]), float(r["Lambda_err"]))
+    long = [r for r in sets[0][1] if r["status"] == "measured"]
+    res.key = ("; ".join(f"omega {r['omega']:g}: {r['Lambda']:+.3f} ± {r['Lambda_err']:.3f}"
+                         for r in long) or "no stored DSMC points")
+    fig, (ax,) = agg_figure()
+    for s in series:
+        draw(ax, s)
+    ax.axhline(0.0, color="0.85", lw=0.6, zorder=0)
+    ax.set(xlabel=r"$\sigma_0/\sigma$", ylabel=r"$\Lambda$",
+           title=r"fig2 with DSMC: $\phi = 0$, $g^* = 0$, $m_0/m = (\sigma_0/\sigma)^3$")
+    ax.legend(frameon=False, fontsize=6)
+    note_missing(fig, res.missing)
+    if res.missing:
+        res.status = "partial"
+    header = ["figure fig2-dsmc: Lambda vs omega; d=3, phi=0, g*=0, M=omega^3; theory lines and "
+              "slab-DSMC points (yerr: one standard error)",
+              "columns: panel, series, x = omega, y = Lambda, yerr"]
+    return finish(res, out, fig, series, ("panel", "series", "omega", "Lambda", "yerr"), header)
