@@ -62,9 +62,8 @@ def main(argv=None) -> int:
             continue
         groups.setdefault((p["omega"], p["alpha"], p["alpha0"]), []).append(p)
     rows, scenes = [], []
-    for i, ((w, a, a0), ps) in enumerate(sorted(groups.items())):
-        if len({p["g"] for p in ps}) < 2:
-            continue
+    usable = [(key, ps) for key, ps in sorted(groups.items()) if len({p["g"] for p in ps}) >= 2]
+    for i, ((w, a, a0), ps) in enumerate(usable):
         x = np.array([p["gstar"] for p in ps])
         y = np.array([p["Lambda"] for p in ps])
         e = np.array([p["Lambda_err"] for p in ps])

@@ -78,12 +78,14 @@ def main(argv=None) -> int:
     ap.add_argument("--gravity", action="store_true",
                     help="only the gravity series (g = 0.01, 0.02) at --gravity-omegas")
     ap.add_argument("--gravity-omegas", default=",".join(f"{w:g}" for w in GRAVITY_OMEGAS))
+    ap.add_argument("--gravity-g", default=",".join(f"{g:g}" for g in GRAVITY[1:]),
+                    help="the field strengths of the gravity series")
     args = ap.parse_args(argv)
     omegas = [float(x) for x in args.omegas.split(",")]
     pts = []
     for k, pair in enumerate(args.alphas):
         a, a0 = (float(x) for x in pair.split(","))
-        gs = GRAVITY[1:] if args.gravity else (0.0,)
+        gs = [float(x) for x in args.gravity_g.split(",")] if args.gravity else (0.0,)
         for g in gs:
             for w in ([float(x) for x in args.gravity_omegas.split(",")] if args.gravity
                       else omegas):
@@ -96,7 +98,7 @@ def main(argv=None) -> int:
         old = {json.dumps(s, sort_keys=True): r for s, r in zip(prev["scenes"], prev["points"])}
     rows, scenes = [], []
     for i, (w, a, a0, g) in enumerate(pts):
-        seed = seed_for(a, a0, i)
+        seed = seed_for(a, a0, i) + int(round(1000 * g))  # distinct streams per field
         sc = scene_for(w, a, a0, g, args.budget, seed)
         key = json.dumps(sc, sort_keys=True)
         if key in old:

@@ -32,14 +32,20 @@ BUDGETS = {
 }
 
 
+#: g*/g in the bulk of this slab (walls 0.8/0.25, L = 50 lambda): m/(dT/dz) ~ -30
+#: (measured: g* = -0.299 at g = 0.01); used only for the intruders' starting profile.
+GSTAR_PER_G = -30.0
+
+
 def scene_for(omega: float, alpha: float, alpha0: float, g: float, budget: str,
               seed: int) -> dict:
     """One fig2 point in the slab. The intruders start (half-way through the equilibration)
-    from n0 ~ n T^(-Lambda[2]), the second Sonine's Lambda at g* = 0: heavy intruders relax
+    from n0 ~ n T^(-Lambda[2]), the second Sonine's Lambda at the expected g*: heavy intruders relax
     diffusively over ~50-150/nu, so a start near the answer shortens the equilibration; the
     production run's first-vs-last-third test reports a point as not relaxed otherwise."""
     guess = round(float(thermal_diffusion_factor(
-        d=3, M=omega ** 3, omega=omega, phi=0.0, alpha=alpha, alpha0=alpha0, order=2)), 4)
+        d=3, M=omega ** 3, omega=omega, phi=0.0, alpha=alpha, alpha0=alpha0,
+        gstar=GSTAR_PER_G * g, order=2)), 4)
     return {
         "name": f"slab_fig2_a{alpha:g}_a0{alpha0:g}_w{omega:g}_g{g:g}_{budget}",
         "description": "d=3, phi=0, M=omega^3: Lambda (1) in a slab with local energy balance",
