@@ -24,10 +24,13 @@ pytestmark = pytest.mark.slow
 WALLS = {"T_bottom": 0.8, "T_top": 0.3}
 
 
-def slab(name, system, budget, walls=WALLS, g=0.0, thermostat=False, length=40.0, cells=200):
+def slab(name, system, budget, walls=WALLS, g=0.0, thermostat=False, length=40.0, cells=200,
+         start=0.0):
     return {"name": name, "system": {"d": 3, **system},
-            "effects": {"thermostat": thermostat, "dense": False}, "observables": {"gamma": True},
-            "geometry": {"kind": "slab", "length": length, "cells": cells}, "walls": walls,
+            "effects": {"thermostat": thermostat, "dense": False},
+            "observables": {"gamma": budget.get("intruders", 1) > 0},
+            "geometry": {"kind": "slab", "length": length, "cells": cells,
+                         "intruder_start_lambda": start}, "walls": walls,
             "field": {"g": g},
             "budget": {"dt": 0.02, "sample_every": 0.2, "batches": 32, "checkpoint_every": 1e9,
                        **budget}}
@@ -46,14 +49,17 @@ def test_fourier_conductivity_is_chapman_enskog():
 
 
 def _lambda(system, budget, **kw):
-    r = simulate(slab("binary", system, budget, **kw), progress=False)
+    """A relaxed Lambda; the intruders start from the second Sonine's profile, and the
+    first-vs-last-third test (status 'measured') shows the start is forgotten."""
+    guess = float(granseg.thermal_diffusion_factor(d=3, phi=0.0, order=2, **system))
+    r = simulate(slab("binary", system, budget, start=round(guess, 4), **kw), progress=False)
     assert r.Lambda_status == "measured", r.Lambda_status
     return r
 
 
 def test_elastic_binary_thermal_diffusion_factor():
     r = _lambda({"M": 8.0, "omega": 2.0, "alpha": 1.0},
-                {"particles": 20000, "intruders": 20000, "equilibration": 100.0,
+                {"particles": 20000, "intruders": 20000, "equilibration": 300.0,
                  "duration": 250.0, "seed": 43})
     theory = granseg.thermal_diffusion_factor(d=3, M=8.0, omega=2.0, phi=0.0, alpha=1.0, order=2)
     assert r.Lambda_err < 0.05
@@ -62,7 +68,7 @@ def test_elastic_binary_thermal_diffusion_factor():
 
 def test_halving_the_gradient_leaves_lambda_unchanged():
     sy = {"M": 2.0, "omega": 1.0, "alpha": 1.0}
-    b = {"particles": 20000, "intruders": 20000, "equilibration": 100.0, "duration": 250.0}
+    b = {"particles": 20000, "intruders": 20000, "equilibration": 300.0, "duration": 250.0}
     full = _lambda(sy, {**b, "seed": 45})
     half = _lambda(sy, {**b, "seed": 46},
                    walls={"T_bottom": 0.8, "T_top": math.sqrt(0.8 * 0.3)})
@@ -71,7 +77,7 @@ def test_halving_the_gradient_leaves_lambda_unchanged():
 
 
 def test_strong_gravity_sign_follows_gamma_minus_M():
-    b = {"particles": 20000, "intruders": 20000, "equilibration": 80.0, "duration": 150.0}
+    b = {"particles": 20000, "intruders": 20000, "equilibration": 200.0, "duration": 150.0}
     for M, sign in ((0.5, +1), (2.0, -1)):
         r = simulate(slab(f"grav{M}", {"M": M, "omega": 1.0, "alpha": 1.0}, {**b, "seed": 47},
                           g=0.1), progress=False)

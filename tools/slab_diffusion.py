@@ -52,13 +52,16 @@ def main(argv=None) -> int:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--data", default=str(ROOT / "granseg" / "data"))
     ap.add_argument("--runs", default="granseg-runs/slab_diffusion")
+    ap.add_argument("--include-flagged", action="store_true",
+                    help="also use points the slab reports as not relaxed or curved (under "
+                         "gravity g* varies along the slab, so ln(n0/n) vs ln T curves)")
     args = ap.parse_args(argv)
     data = Path(args.data)
     pts = json.loads((data / "slab_fig2.json").read_text())["points"]
     pts += json.loads((data / "slab_fig2_gravity.json").read_text())["points"]
     groups: dict[tuple, list] = {}
     for p in pts:
-        if p["status"] != "measured" or p["Lambda"] is None:
+        if p["Lambda"] is None or (p["status"] != "measured" and not args.include_flagged):
             continue
         groups.setdefault((p["omega"], p["alpha"], p["alpha0"]), []).append(p)
     rows, scenes = [], []
@@ -84,7 +87,8 @@ def main(argv=None) -> int:
                "chi2": chi2, "Lambda0": float(lam0), "Lambda0_err": float(cov[0, 0] ** 0.5),
                "slope": float(s), "slope_err": float(cov[1, 1] ** 0.5),
                "D0_star": D0, "D0_star_err": D0e, "D_star": float(D), "D_star_err": D_err,
-               "DT_star": float(DT), "DT_star_err": DT_err, "gamma_homogeneous": h.gamma}
+               "DT_star": float(DT), "DT_star_err": DT_err, "gamma_homogeneous": h.gamma,
+               "statuses": "; ".join(f"g={p['g']:g}: {p['status']}" for p in ps)}
         for order in (1, 2):
             c = granseg.coefficients(d=3, M=w ** 3, omega=w, phi=0.0, alpha=a, alpha0=a0,
                                      order=order)
