@@ -63,11 +63,7 @@ def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
     sampler = _Sampler(sc, su, spec, st["intr"].shape[0])
     wall0 = last_ckpt = time.perf_counter()
     ran = 0
-    bar = None
-    if progress:
-        from tqdm import tqdm
-        bar = tqdm(total=total, initial=int(st["block"]), desc=sc.name, unit="block",
-                   file=sys.stderr, delay=3.0, leave=False)
+    bar = progress_bar(sc, total, int(st["block"])) if progress else None
     try:
         while int(st["block"]) < total and (max_blocks is None or ran < max_blocks):
             _block(kern, st, su, spec, sampler, ts)
@@ -91,6 +87,13 @@ def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
     if files and complete:
         write_result(files, res)
     return res
+
+
+def progress_bar(sc: Scene, total: int, initial: int):
+    """The blocks' progress bar on stderr (tqdm; shown after 3 s) of one run."""
+    from tqdm import tqdm
+    return tqdm(total=total, initial=initial, desc=sc.name, unit="block", file=sys.stderr,
+                delay=3.0, leave=False)
 
 
 def _block(kern, st: dict[str, np.ndarray], su: Setup, spec: KernelSpec,

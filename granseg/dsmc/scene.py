@@ -223,8 +223,10 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
     for key in raw:
         if key not in TOP_LEVEL:
             raise ValueError(f"unknown key {key!r}; allowed top-level keys: {sorted(TOP_LEVEL)}")
+    # the slab's sections exist (all three, with defaults) only when the scene names one
+    sections = {**DEFAULTS, **(SLAB_DEFAULTS if any(k in raw for k in SLAB_DEFAULTS) else {})}
     spec: dict[str, dict[str, Any]] = {}
-    for section, defaults in DEFAULTS.items():
+    for section, defaults in sections.items():
         given = raw.get(section, {}) or {}
         if not isinstance(given, Mapping):
             raise ValueError(f"{section} must be a table")
@@ -232,15 +234,6 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
             if key not in defaults:
                 raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
         spec[section] = {**defaults, **dict(given)}
-    if any(k in raw for k in SLAB_DEFAULTS):
-        for section, defaults in SLAB_DEFAULTS.items():
-            given = raw.get(section, {}) or {}
-            if not isinstance(given, Mapping):
-                raise ValueError(f"{section} must be a table")
-            for key in given:
-                if key not in defaults:
-                    raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
-            spec[section] = {**defaults, **dict(given)}
     sweep = dict(raw.get("sweep", {}) or {})
     for k, v in sweep.items():
         if k not in SWEEPABLE:

@@ -15,7 +15,6 @@ from __future__ import annotations
 import csv
 import io
 import math
-import sys
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -286,6 +285,7 @@ def _profiles_csv(files: RunFiles) -> Path:
 def simulate_slab(sc: Scene, *, out=None, resume: bool = False, progress: bool = True,
                   max_blocks: int | None = None) -> SlabResult:
     """Run a single-point slab scene (see granseg.dsmc.simulate for the arguments)."""
+    from .run import progress_bar  # run imports this module lazily: no cycle at import
     su = setup(sc)
     spec = spec_for(sc)
     kern = load(spec)
@@ -304,11 +304,7 @@ def simulate_slab(sc: Scene, *, out=None, resume: bool = False, progress: bool =
     wall0 = time.perf_counter()
     last = wall0
     ran = 0
-    bar = None
-    if progress:
-        from tqdm import tqdm
-        bar = tqdm(total=total, initial=int(st["block"]), desc=sc.name, unit="block",
-                   file=sys.stderr, delay=3.0, leave=False)
+    bar = progress_bar(sc, total, int(st["block"])) if progress else None
     try:
         while int(st["block"]) < total and (max_blocks is None or ran < max_blocks):
             blk = int(st["block"])
