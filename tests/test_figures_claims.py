@@ -11,7 +11,8 @@ import pytest
 
 import granseg
 from granseg.cli import main
-from granseg.figures import NAMES, REGISTRY, diffusion, dilute_lambda, dsmc_points, phase, temperature
+from granseg.figures import NAMES, REGISTRY, diffusion, dilute_lambda, dsmc_points, phase, slab_lambda, \
+    temperature
 
 GRID = (200, 200)
 S1, S1_NODG, S2 = phase.SONINE1, phase.SONINE1_NO_DGAMMA, phase.SONINE2
@@ -193,6 +194,7 @@ def test_mu_heavy_intruder_sonine_orders_indistinguishable():
 @pytest.fixture
 def no_dsmc(monkeypatch):
     monkeypatch.setattr(dsmc_points, "points", lambda *a, **k: ([], "DSMC: skipped in the test"))
+    monkeypatch.setattr(slab_lambda, "fast_points", lambda *a, **k: [])
 
 
 def test_reproduce_writes_every_figure_and_a_summary(tmp_path, capsys, no_dsmc):

@@ -49,6 +49,10 @@ def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
     if sc.is_sweep:
         raise ValueError(f"scene {sc.name!r} declares a sweep over {sorted(sc.sweep)}; "
                          "run it with granseg.dsmc.run_campaign (or the CLI)")
+    if sc.geometry != "homogeneous":  # slab / periodic-z: granseg.dsmc.slab_run
+        from .slab_run import simulate_slab
+        return simulate_slab(sc, out=out, resume=resume, progress=progress,
+                             max_blocks=max_blocks)
     su, spec = setup(sc), spec_for(sc)
     kern = load(spec)
     with use_threads(threads):
@@ -71,11 +75,7 @@ def _run(sc: Scene, su: Setup, spec: KernelSpec, kern, out, resume: bool, progre
     work = Workspace(st["gas"])
     last_ckpt = time.perf_counter()
     ran = 0
-    bar = None
-    if progress:
-        from tqdm import tqdm
-        bar = tqdm(total=total, initial=int(st["block"]), desc=sc.name, unit="block",
-                   file=sys.stderr, delay=3.0, leave=False)
+    bar = progress_bar(sc, total, int(st["block"])) if progress else None
     try:
         while int(st["block"]) < total and (max_blocks is None or ran < max_blocks):
             run_block(kern, st, su, spec, work, sampler, ts)
@@ -99,6 +99,13 @@ def _run(sc: Scene, su: Setup, spec: KernelSpec, kern, out, resume: bool, progre
     if files and complete:
         write_result(files, res)
     return res
+
+
+def progress_bar(sc: Scene, total: int, initial: int):
+    """The blocks' progress bar on stderr (tqdm; shown after 3 s) of one run."""
+    from tqdm import tqdm
+    return tqdm(total=total, initial=initial, desc=sc.name, unit="block", file=sys.stderr,
+                delay=3.0, leave=False)
 
 
 class Workspace:

@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any, Iterator, Mapping
 
 from ..parameters import M_RANGE, OMEGA_RANGE, PHI_MAX
+from . import slab_scene
 
 #: Defaults of every section; a key absent here is unknown.
 DEFAULTS: dict[str, dict[str, Any]] = {
@@ -41,7 +42,10 @@ DEFAULTS: dict[str, dict[str, Any]] = {
         "checkpoint_every": 30.0, "group_size": 4096, "regroup_every": 0.25,
     },
 }
-TOP_LEVEL = {"name", "description", "sweep"} | set(DEFAULTS)
+#: Optional sections of the slab geometry (granseg.dsmc.slab_scene); a scene that names
+#: [geometry] gets all three with their defaults, a homogeneous scene none of them.
+SLAB_DEFAULTS = slab_scene.DEFAULTS
+TOP_LEVEL = {"name", "description", "sweep"} | set(DEFAULTS) | set(SLAB_DEFAULTS)
 SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
 
 #: Upper limits of the run size (see :func:`_validate_point`); the parameter window
@@ -161,6 +165,11 @@ class Scene:
     description: str = ""
 
     @property
+    def geometry(self) -> str:
+        """'homogeneous', or the slab geometry's kind ('slab', 'periodic')."""
+        return self.spec["geometry"]["kind"] if "geometry" in self.spec else "homogeneous"
+
+    @property
     def is_sweep(self) -> bool:
         return bool(self.sweep)
 
@@ -218,8 +227,10 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
     for key in raw:
         if key not in TOP_LEVEL:
             raise ValueError(f"unknown key {key!r}; allowed top-level keys: {sorted(TOP_LEVEL)}")
+    # the slab's sections exist (all three, with defaults) only when the scene names one
+    sections = {**DEFAULTS, **(SLAB_DEFAULTS if any(k in raw for k in SLAB_DEFAULTS) else {})}
     spec: dict[str, dict[str, Any]] = {}
-    for section, defaults in DEFAULTS.items():
+    for section, defaults in sections.items():
         given = raw.get(section, {}) or {}
         if not isinstance(given, Mapping):
             raise ValueError(f"{section} must be a table")
@@ -246,6 +257,8 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
             trial["budget" if k == "seed" else "system"][k] = val
         if trial["system"]["alpha0"] is None:
             trial["system"]["alpha0"] = trial["system"]["alpha"]
+        if "geometry" in trial:
+            slab_scene.validate(trial)
         _validate_point(trial)
     name = str(raw.get("name", "scene"))
     return Scene(name=name, spec=spec, sweep=sweep, description=str(raw.get("description", "")))
@@ -307,7 +320,7 @@ def _set_dotted(raw: dict[str, Any], key: str, value: Any) -> None:
     if section == "sweep":
         if sub not in SWEEPABLE:
             raise ValueError(f"unknown key 'sweep.{sub}'; sweepable: {sorted(SWEEPABLE)}")
-    elif section not in DEFAULTS or sub not in DEFAULTS[section]:
+    elif section not in (all_ := {**DEFAULTS, **SLAB_DEFAULTS}) or sub not in all_[section]:
         raise ValueError(f"unknown key '{section}.{sub}'")
     raw.setdefault(section, {})
     raw[section][sub] = value
