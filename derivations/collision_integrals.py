@@ -38,8 +38,11 @@ polynomials of index d/2, the Sonine polynomials):
 """
 from __future__ import annotations
 
+import hashlib
+import json
 from dataclasses import dataclass
 from functools import lru_cache
+from pathlib import Path
 
 import sympy as sp
 from sympy.polys.domains import QQ
@@ -50,6 +53,8 @@ from .symbols import M, alpha, alpha0, chi, chi0, d, gamma, omega, sphere_prefac
 #: Engine variables: theta = m0 T/(m T0), mu = m/(m+m0) (the paper's script-M).
 theta = sp.Symbol("theta", positive=True)
 mu = sp.Symbol("mu", positive=True)
+#: kappa = mu (1 + alpha0), the variable of the emitted (Horner) numerators.
+kappa = sp.Symbol("kappa", positive=True)
 
 # Internal integration variables: a sparse polynomial ring (fast products), frame
 # variables G1, G2, P, g, c, s and the parameters A = 1/(1+theta), kappa = mu(1+alpha0).
@@ -160,12 +165,30 @@ class _Rat:
             n, b = q, b - 1
         return _Rat(n, a, b)
 
-    def as_expr(self, alpha_: sp.Expr = alpha0, factor: bool = True) -> sp.Expr:
-        """The rational part with kappa = mu(1 + alpha_)."""
+    def as_expr(self, alpha_: sp.Expr = alpha0, factor: bool = True, horner: bool = False) -> sp.Expr:
+        """The rational part with kappa = mu(1 + alpha_); ``horner``: the numerator nested in
+        theta, then kappa, left in the symbols theta and ``kappa`` (for the generator: few
+        operations, no large cancelling powers in floating point)."""
+        if horner:
+            return _horner(self.num) / (theta**self.a * (1 + theta) ** self.b)
         n = self.num.as_expr(theta, mu * (1 + alpha_))
         if factor:
             n = sp.factor(n)
         return n / (theta**self.a * (1 + theta) ** self.b)
+
+
+def _horner(num) -> sp.Expr:
+    """Σ c_ij theta^i kappa^j as nested Horner sums in theta, then kappa."""
+    def nest(coeffs: dict, x: sp.Symbol) -> sp.Expr:
+        e = sp.Integer(0)
+        for p in range(max(coeffs), -1, -1):
+            e = e * x + coeffs.get(p, 0)
+        return e
+
+    rows: dict[int, dict[int, sp.Expr]] = {}
+    for (i, j), c in num.items():
+        rows.setdefault(i, {})[j] = num.ring.domain.to_sympy(c)
+    return nest({i: nest(r, kappa) for i, r in rows.items()}, theta)
 
 
 @lru_cache(maxsize=None)
@@ -219,16 +242,14 @@ def _common_odd(d_: sp.Expr) -> sp.Expr:
     return sp.pi ** (d_ / 2) / sp.gamma(d_ / 2)
 
 
-@lru_cache(maxsize=None)
-def _self_moment(p: int, q: int, d_: sp.Expr) -> _Rat:
+def _self_moment_raw(p: int, q: int, d_: sp.Expr) -> _Rat:
     """W(p,q) = ∫∫∫ [(v1'·v1)(v1'²)^p - (v1²)^(p+1)] (v1²)^q  (intruder X at v1)."""
     v1, v1p, _ = _frame_vectors()
     e = (_dot(v1p, v1) * _dot(v1p, v1p) ** p - _dot(v1, v1) ** (p + 1)) * _dot(v1, v1) ** q
     return _moment(e, d_)
 
 
-@lru_cache(maxsize=None)
-def _coupling_moment(p: int, q: int, d_: sp.Expr) -> _Rat:
+def _coupling_moment_raw(p: int, q: int, d_: sp.Expr) -> _Rat:
     """Wc(p,q) = ∫∫∫ [(v1'·v2)(v1'²)^p - (v1·v2)(v1²)^p] (v2²)^q  (gas X at v2)."""
     v1, v1p, v2 = _frame_vectors()
     e = (_dot(v1p, v2) * _dot(v1p, v1p) ** p - _dot(v1, v2) * _dot(v1, v1) ** p) * _dot(v2, v2) ** q
@@ -242,8 +263,7 @@ def _energy_moment(d_: sp.Expr) -> _Rat:
     return _moment(_dot(v1p, v1p) - _dot(v1, v1), d_)
 
 
-@lru_cache(maxsize=None)
-def _transfer_moment(p: int, q: int, d_: sp.Expr) -> _Rat:
+def _transfer_moment_raw(p: int, q: int, d_: sp.Expr) -> _Rat:
     """Wt(p,q) = ∫∫∫ [(σ·v1')(v1'²)^p - (σ·v1)(v1²)^p] (v2²)^q  (odd in σ)."""
     v1, v1p, v2 = _frame_vectors()
     sig = (_c, _s)
@@ -253,6 +273,90 @@ def _transfer_moment(p: int, q: int, d_: sp.Expr) -> _Rat:
 
     e = (sdot(v1p) * _dot(v1p, v1p) ** p - sdot(v1) * _dot(v1, v1) ** p) * _dot(v2, v2) ** q
     return _moment(e, d_)
+
+
+# --------------------------------------------------------------------------------------
+# Persistent table of the moments (the slow part at high Sonine order)
+# --------------------------------------------------------------------------------------
+#: W(p, q) for integer d are stored, exactly, in derivations/tables/moments_d<d>.json,
+#: keyed by a SHA-256 of the source of the functions that define them (_moment and the
+#: *_raw moments below it): any change to those invalidates the table, which is then
+#: ignored (every moment is recomputed live) until ``python -m tools.regenerate`` rewrites it.
+TABLE_DIR = Path(__file__).resolve().parent / "tables"
+_RAW = {"self": "_self_moment_raw", "coupling": "_coupling_moment_raw", "transfer": "_transfer_moment_raw"}
+
+
+def engine_digest() -> str:
+    """SHA-256 of the source of everything a stored moment depends on."""
+    import inspect
+
+    h = hashlib.sha256()
+    for obj in (_frame_vectors, _dot, _d_factor, _Rat.__add__, _Rat.scaled, _Rat.reduced, _domain, _moment,
+                *(globals()[n] for n in _RAW.values())):
+        h.update(inspect.getsource(obj).encode())
+    return h.hexdigest()
+
+
+def table_path(d_: int) -> Path:
+    return TABLE_DIR / f"moments_d{int(d_)}.json"
+
+
+@lru_cache(maxsize=None)
+def _table(d_: int) -> dict:
+    """{(kind, p, q): _Rat} from the stored table, or {} if it is absent or stale."""
+    path = table_path(d_)
+    if not path.exists():
+        return {}
+    data = json.loads(path.read_text())
+    if data.get("engine_sha256") != engine_digest():
+        return {}
+    R = ring("theta kappa", QQ)[0]
+    out = {}
+    for key, entry in data["moments"].items():
+        kind, p, q = key.split("/")
+        num = R.from_dict({(i, j): QQ(int(n), int(m)) for i, j, n, m in entry["num"]})
+        out[(kind, int(p), int(q))] = _Rat(num, entry["a"], entry["b"])
+    return out
+
+
+def _serialise(r: _Rat) -> dict:
+    terms = sorted((int(i), int(j), int(c.numerator), int(c.denominator)) for (i, j), c in r.num.items())
+    return {"a": r.a, "b": r.b, "num": [list(t) for t in terms]}
+
+
+def table_text(d_: int, max_index: int) -> str:
+    """The table text for W(p, q), p, q <= max_index (computed live where not stored)."""
+    d_ = sp.Integer(int(d_))
+    moments = {}
+    for kind in _RAW:
+        for p in range(max_index + 1):
+            for q in range(max_index + 1):
+                if kind == "transfer" and q > 1:
+                    continue  # sources need only the gas's S^0, S^1 gradients
+                moments[f"{kind}/{p}/{q}"] = _serialise(_stored_moment(kind, p, q, d_))
+    return json.dumps({"engine_sha256": engine_digest(), "d": int(d_), "max_index": max_index,
+                       "moments": moments}, sort_keys=True, indent=0) + "\n"
+
+
+@lru_cache(maxsize=None)
+def _stored_moment(kind: str, p: int, q: int, d_: sp.Expr) -> _Rat:
+    if d_.is_Integer:
+        hit = _table(int(d_)).get((kind, p, q))
+        if hit is not None:
+            return hit
+    return globals()[_RAW[kind]](p, q, d_)
+
+
+def _self_moment(p: int, q: int, d_: sp.Expr) -> _Rat:
+    return _stored_moment("self", p, q, d_)
+
+
+def _coupling_moment(p: int, q: int, d_: sp.Expr) -> _Rat:
+    return _stored_moment("coupling", p, q, d_)
+
+
+def _transfer_moment(p: int, q: int, d_: sp.Expr) -> _Rat:
+    return _stored_moment("transfer", p, q, d_)
 
 
 def _combine(moment, sj, sk, theta_powers, d_: sp.Expr) -> _Rat:
@@ -274,26 +378,26 @@ def _sigma12() -> sp.Expr:
 # Public matrix elements (reduced units, see module docstring)
 # --------------------------------------------------------------------------------------
 @lru_cache(maxsize=None)
-def lorentz_element(j: int, k: int, d_: sp.Expr = d) -> sp.Expr:
+def lorentz_element(j: int, k: int, d_: sp.Expr = d, horner: bool = False) -> sp.Expr:
     """L_jk = <V S^j(θV²) | L0 | f0M V S^k(θV²)>, L0 X = -χ0 J0[X, fM], in θ, μ, α0."""
     d_ = sp.sympify(d_)
     sj, sk = sonine_coefficients(j, d_), sonine_coefficients(k, d_)
     w = _combine(_self_moment, sj, sk, lambda p, q: p + q, d_)
-    return -chi0 * _sigma12().subs(d, d_) * _common(d_) * w.as_expr(factor=j + k < 3)
+    return -chi0 * _sigma12().subs(d, d_) * _common(d_) * w.as_expr(factor=j + k < 3 and not horner, horner=horner)
 
 
 @lru_cache(maxsize=None)
-def coupling_element(j: int, k: int, d_: sp.Expr = d) -> sp.Expr:
+def coupling_element(j: int, k: int, d_: sp.Expr = d, horner: bool = False) -> sp.Expr:
     """K_jk = <V S^j(θV²) | -χ0 J0[f0M, fM V S^k(V²)]>: the intruder row j fed by the gas's
     first-order distortion fM V S^k (gas Sonine variable m V²/2T = V²)."""
     d_ = sp.sympify(d_)
     sj, sk = sonine_coefficients(j, d_), sonine_coefficients(k, d_)
     w = _combine(_coupling_moment, sj, sk, lambda p, q: p, d_)
-    return -chi0 * _sigma12().subs(d, d_) * _common(d_) * w.as_expr(factor=j + k < 3)
+    return -chi0 * _sigma12().subs(d, d_) * _common(d_) * w.as_expr(factor=j + k < 3 and not horner, horner=horner)
 
 
 @lru_cache(maxsize=None)
-def transfer_element(j: int, k: int, d_: sp.Expr = d) -> sp.Expr:
+def transfer_element(j: int, k: int, d_: sp.Expr = d, horner: bool = False) -> sp.Expr:
     """T_jk: row j of the collisional-transfer source from a gas gradient,
     ∫ V S^j(θV²)·J0^(1) = T_jk A for a gas gradient ∇fM = fM S^k(V²) A.
 
@@ -305,7 +409,7 @@ def transfer_element(j: int, k: int, d_: sp.Expr = d) -> sp.Expr:
     d_ = sp.sympify(d_)
     sj, sk = sonine_coefficients(j, d_), sonine_coefficients(k, d_)
     w = _combine(_transfer_moment, sj, sk, lambda p, q: p, d_)
-    return chi0 * ((1 + omega) / 2) ** d_ * _common_odd(d_) * w.as_expr(factor=j + k < 3)
+    return chi0 * ((1 + omega) / 2) ** d_ * _common_odd(d_) * w.as_expr(factor=j + k < 3 and not horner, horner=horner)
 
 
 def norm(j: int, d_: sp.Expr = d) -> sp.Expr:
@@ -351,5 +455,5 @@ def gas_thermal_frequency(d_: sp.Expr = d) -> sp.Expr:
 
 
 def to_state(expr: sp.Expr) -> sp.Expr:
-    """θ -> M/γ, μ -> 1/(1+M): engine variables in the shared state symbols."""
-    return expr.subs({theta: M / gamma, mu: 1 / (1 + M)})
+    """θ -> M/γ, μ -> 1/(1+M), κ -> (1+α0)/(1+M): engine variables in the state symbols."""
+    return expr.subs({theta: M / gamma, mu: 1 / (1 + M), kappa: (1 + alpha0) / (1 + M)})
