@@ -4,13 +4,23 @@ import inspect
 import subprocess
 import sys
 
+import pytest
 from conftest import ROOT
 
 from derivations import symbols
 from granseg import chain, parameters
 
 
+def test_generated_digests_are_fresh():
+    """Header digests equal the digests of the sources now (seconds)."""
+    out = subprocess.run([sys.executable, "-m", "tools.regenerate", "--check-digest"], cwd=ROOT,
+                         capture_output=True, text=True)
+    assert out.returncode == 0, f"generated/ is stale; run `python -m tools.regenerate`:\n{out.stdout}{out.stderr}"
+
+
+@pytest.mark.slow
 def test_generated_modules_are_fresh():
+    """Full regeneration in memory is byte-identical to generated/ (minutes)."""
     out = subprocess.run([sys.executable, "-m", "tools.regenerate", "--check"], cwd=ROOT,
                          capture_output=True, text=True)
     assert out.returncode == 0, f"generated/ is stale; run `python -m tools.regenerate`:\n{out.stdout}{out.stderr}"
@@ -30,7 +40,9 @@ def test_package_argument_order_is_the_derivations_one():
     assert [f.name for f in parameters.Parameters.__dataclass_fields__.values()][1:7] == list(parameters.PARAMETERS)
     for d in parameters.DIMENSIONS:
         mod = chain.kernels(d)
-        args = list(inspect.signature(mod.evaluate.py_func).parameters)
+        args = list(inspect.signature(mod.evaluate).parameters)
+        for n in mod.ORDERS:
+            assert list(inspect.signature(mod.DRIVERS[n].py_func).parameters)[:6] == list(parameters.PARAMETERS)
         assert args[:6] == list(parameters.PARAMETERS)
         for n in mod.ORDERS:
             transport = getattr(mod, f"transport_sonine{n}").py_func

@@ -8,7 +8,9 @@ tools/templates/dimension_module.py.j2 into generated/<closure>_d<d>.py.
 Output is byte-identical from run to run: SymPy's printing and CSE are ordered, the
 process runs with PYTHONHASHSEED=0 (it re-executes itself if needed), and the header
 carries a SHA-256 of the inputs (derivation sources, this file, the template) rather
-than a date. ``--check`` regenerates into memory and exits 1 if generated/ is stale.
+than a date. ``--check`` regenerates into memory and exits 1 if generated/ is stale
+(minutes: the Sonine orders 3 ... 6 are large); ``--check-digest`` only compares the header
+digests with the sources' (seconds; what the default test run uses).
 """
 from __future__ import annotations
 
@@ -47,14 +49,27 @@ class SonineOrder:
     module: str
     labels: str  # the paper's equation labels, for the kernel's docstring
     extra_sources: tuple[str, ...] = ()  # further derivation files it reads (for the digest)
+    #: True: ``module.system(N, d)`` gives the matrix elements and sources of the order-N
+    #: Galerkin problem; they are emitted as ``sonine_system<N>`` and the N x N solve runs
+    #: in the template's ``galerkin_solve`` (closed forms grow too fast beyond N = 2).
+    galerkin: bool = False
 
+
+_HIGHER = ("derivations/collision_integrals.py", "derivations/tables/moments_d{d}.json")
+#: Highest Sonine order emitted (derivations.higher_sonine derives up to its N_MAX).
+KERNEL_N_MAX = 6
 
 #: The Sonine orders emitted for every dimension. A new order is one entry here plus its
 #: derivation module (docs/THEORY.md, "Adding a Sonine order").
 SONINE_ORDERS = {
     1: SonineOrder("derivations.first_sonine", "(n2), (n3), (5)"),
     2: SonineOrder("derivations.second_sonine", "(a1)-(a12)", ("derivations/collision_integrals.py",)),
+    **{n: SonineOrder("derivations.higher_sonine", "Galerkin solve behind (a1)-(a3)", _HIGHER, galerkin=True)
+       for n in range(3, KERNEL_N_MAX + 1)},
 }
+
+#: Layout of the tuple ``sonine_system<N>`` returns (row-major matrices); galerkin_solve reads it.
+SYSTEM_LAYOUT = ("A", "sB", "sA", "sC", "K", "G", "gA", "gB")
 
 
 @dataclass
@@ -126,9 +141,7 @@ def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
     cl = closures.CLOSURES[d]
     dim = d
     d = sp.Integer(dim)  # exact, so that pi**((d-1)/2) and Gamma(d/2) stay symbolic
-    sources = ["derivations/closures.py", "derivations/equation_of_state.py",
-               "derivations/cooling_rates.py", "derivations/temperature_ratio.py",
-               "derivations/first_sonine.py", "derivations/thermal_diffusion_factor.py"]
+    sources = dimension_sources(dim)
     fns = [
         emit("closures", [phi, omega], {
             "chi": cl.chi, "dchi": cl.dchi, "chi0": cl.chi0, "dchi0": cl.dchi0,
@@ -155,15 +168,69 @@ def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
     ]
     orders = []
     for order, entry in SONINE_ORDERS.items():
-        c = importlib.import_module(entry.module).coefficients(d)
-        for path in [entry.module.replace(".", "/") + ".py", *entry.extra_sources]:
-            if path not in sources:
-                sources.append(path)
         orders.append(order)
+        if entry.galerkin:
+            fns.extend(galerkin_functions(order, d, importlib.import_module(entry.module), entry.labels))
+            continue
+        c = importlib.import_module(entry.module).coefficients(d)
         fns.append(emit(f"transport_sonine{order}", list(STATE),
                         {k: c[k] for k in ("D0_star", "DT_star", "D_star")},
                         f"(D0*, D^T*, D*) in Sonine order {order}. {entry.labels}"))
     return fns, orders, sources
+
+
+def dimension_sources(dim: int) -> list[str]:
+    """The derivation files (and stored tables) the module for dimension ``dim`` is made from."""
+    sources = ["derivations/closures.py", "derivations/equation_of_state.py",
+               "derivations/cooling_rates.py", "derivations/temperature_ratio.py",
+               "derivations/first_sonine.py", "derivations/thermal_diffusion_factor.py"]
+    for entry in SONINE_ORDERS.values():
+        for path in [entry.module.replace(".", "/") + ".py", *entry.extra_sources]:
+            path = path.format(d=dim)
+            if path not in sources:
+                sources.append(path)
+    return sources
+
+
+def stale_digests() -> list[Path]:
+    """Generated modules whose header digest is not that of their sources now: the quick
+    freshness check (regeneration is deterministic, so equal inputs give equal bytes; the
+    full byte comparison, ``--check``, takes minutes with the high Sonine orders)."""
+    from derivations.closures import CLOSURES
+
+    stale = []
+    for d in sorted(CLOSURES):
+        path = GENERATED / f"kernels_d{d}.py"
+        want = f"# sources-sha256: {digest(dimension_sources(int(d)))}"
+        if not path.exists() or want not in path.read_text().splitlines()[:8]:
+            stale.append(path)
+    return stale
+
+
+def galerkin_functions(N: int, d: sp.Expr, module, labels: str) -> list[Function]:
+    """``sonine_system<N>`` (every matrix element and source, CSE-reduced, in the layout
+    SYSTEM_LAYOUT) and ``transport_sonine<N>``, which evaluates it at theta = M/gamma,
+    kappa = (1+alpha0)/(1+M) and hands it to the template's galerkin_solve."""
+    from derivations.symbols import STATE
+
+    pieces = module.system(N, d)
+    outputs = {}
+    for name in SYSTEM_LAYOUT:
+        m = pieces[name]
+        for i in range(m.rows):
+            for j in range(m.cols):
+                v = m[i, j]  # a plain number would print as an int and break the float tuple
+                outputs[f"{name}_{i}_{j}" if m.cols > 1 else f"{name}_{i}"] = sp.Float(float(v)) if v.is_Number else v
+    system = emit(f"sonine_system{N}", list(module.SYSTEM_ARGS), outputs,
+                  f"Matrix elements and sources of the order-{N} Galerkin problem, layout {SYSTEM_LAYOUT}.")
+    state = [str(a) for a in STATE]
+    body = [("theta", "M/gamma"), ("kappa", "(1.0 + alpha0)/(1.0 + M)"),
+            ("e", f"sonine_system{N}({', '.join(system.args)})"),
+            ("D0_star, DT_star, D_star", f"galerkin_solve({N}, gamma, e)")]
+    transport = Function(f"transport_sonine{N}", state,
+                         f"(D0*, D^T*, D*) in Sonine order {N}: {labels}, N x N in the kernel.",
+                         body, "(D0_star, DT_star, D_star)")
+    return [system, transport]
 
 
 def digest(paths: list[str]) -> str:
@@ -193,7 +260,7 @@ def render_all() -> dict[Path, str]:
         out[GENERATED / f"kernels_d{d}.py"] = template.render(
             d=d, closure_name=CLOSURES[d].name, functions=fns, k=k, parameters=parameters,
             gamma_args=k["residual"].args[1:], orders=orders,
-            sources=sources, digest=digest(sources), fields=FIELDS,
+            sources=sources, digest=digest(sources), fields=FIELDS, system_layout=SYSTEM_LAYOUT,
             has_mu0=CLOSURES[d].mu0_excess is not None,
         )
     return out
@@ -202,7 +269,14 @@ def render_all() -> dict[Path, str]:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m tools.regenerate", description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="exit 1 if generated/ is stale; write nothing")
+    parser.add_argument("--check-digest", action="store_true",
+                        help="quick check: exit 1 if a header digest differs from its sources' (no regeneration)")
     args = parser.parse_args(argv)
+    if args.check_digest:
+        stale = stale_digests()
+        for p in stale:
+            print(f"stale: {p.relative_to(ROOT)}")
+        return 1 if stale else 0
     if os.environ.get("PYTHONHASHSEED") != "0":
         env = dict(os.environ, PYTHONHASHSEED="0")
         return subprocess.call([sys.executable, "-m", "tools.regenerate", *(argv or sys.argv[1:])],
