@@ -2,6 +2,7 @@
 
     granseg coeffs  --d 3 --M 0.125 --omega 2 --phi 0.2 --alpha 0.5 [--alpha0 A] [--order N] [--gstar G|-inf] [--json]
     granseg phase   --phi F --alpha A [--gstar G|-inf] [--order N] [...]   (BNE/RBNE boundary)
+    granseg convergence [--out DIR]                                           (Sonine order study)
         here (theory: granseg.chain, granseg.phase_boundary)
     granseg figure  NAME [--out DIR] [--budget fast|paper]
     granseg reproduce [--out DIR] [--budget fast|paper]                   (every figure)
@@ -20,6 +21,7 @@ import sys
 from pathlib import Path
 
 from .dsmc import cli as dsmc_cli
+from .parameters import DEFAULT_ORDER
 from .figures import cli as figures_cli
 
 
@@ -30,6 +32,10 @@ def _gstar(text: str) -> float:
         raise argparse.ArgumentTypeError(f"invalid g* value {text!r} (a number <= 0, or -inf)") from None
 
 
+ORDER_HELP = (f"Sonine order 1-6 (default {DEFAULT_ORDER}: the lowest converged to 1 %% in Lambda over "
+              "the paper's figure windows; 1, 2 are the paper's first and second Sonine)")
+
+
 def _add_physics(p: argparse.ArgumentParser) -> None:
     p.add_argument("--d", type=int, default=3, help="dimension (2 or 3; default 3)")
     p.add_argument("--M", type=float, required=True, help="mass ratio m0/m > 0")
@@ -37,7 +43,7 @@ def _add_physics(p: argparse.ArgumentParser) -> None:
     p.add_argument("--phi", type=float, required=True, help="solid fraction, [0, 0.64) for spheres")
     p.add_argument("--alpha", type=float, required=True, help="gas-gas restitution in (0, 1]")
     p.add_argument("--alpha0", type=float, default=None, help="intruder-gas restitution in (0, 1] (default alpha)")
-    p.add_argument("--order", type=int, default=1, help="Sonine order (1 or 2)")
+    p.add_argument("--order", type=int, default=DEFAULT_ORDER, help=ORDER_HELP)
     p.add_argument("--no-dgamma", action="store_true", help="drop d gamma/d phi (the criterion of Ref. [G08])")
     p.add_argument("--equipartition", action="store_true", help="impose T0 = T")
 
@@ -55,6 +61,9 @@ def _coeffs(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(result))
     else:
+        default = " (the default: converged to 1 % in Lambda over the paper's figure windows)" \
+            if args.order == DEFAULT_ORDER else ""
+        print(f"{'Sonine order':>26} = {args.order}{default}")
         for k, v in result.items():
             label = k
             if k == "Lambda" and math.isinf(args.gstar):
@@ -69,7 +78,7 @@ def _add_phase(sub) -> None:
     p.add_argument("--alpha", type=float, required=True, help="gas-gas restitution in (0, 1]")
     p.add_argument("--alpha0", type=float, default=None, help="intruder-gas restitution (default alpha)")
     p.add_argument("--gstar", type=_gstar, default=0.0, help="reduced gravity g* <= 0, or -inf (default 0)")
-    p.add_argument("--order", type=int, default=1, help="Sonine order (1 or 2)")
+    p.add_argument("--order", type=int, default=DEFAULT_ORDER, help=ORDER_HELP)
     p.add_argument("--no-dgamma", action="store_true", help="drop d gamma/d phi (Ref. [G08])")
     p.add_argument("--equipartition", action="store_true", help="impose T0 = T")
     p.add_argument("--out", default=figures_cli.DEFAULT_OUT,
@@ -88,6 +97,25 @@ def _phase(args: argparse.Namespace) -> int:
     for w in (1.0, 2.0, 3.0, 4.0):
         roots = pd.boundary_at(w)
         print(f"  omega = {w:g}: M on the boundary = {', '.join(f'{m:.8g}' for m in roots) or 'none'}")
+    return 0
+
+
+def _convergence(args: argparse.Namespace) -> int:
+    """The Sonine-order study: print the table and the fig3 boundaries, write PNG + CSV."""
+    from .figures.convergence import NAMES, build_convergence
+
+    res = build_convergence(Path(args.out))
+    orders = sorted(int(k.split("=")[1]) for k in res.numbers if k.startswith("fig3 boundary N="))
+    print(f"{res.png}\n{res.csv}")
+    print(f"{'point':<34} {'N':>2} " + " ".join(f"{k:>12}" for k in NAMES))
+    for label, rows in res.numbers["table"].items():
+        for i, n in enumerate(orders):
+            print(f"{label:<34} {n:>2} " + " ".join(f"{rows[k][i]:>12.6f}" for k in NAMES))
+    for n in orders:
+        b = res.numbers[f"fig3 boundary N={n}"]
+        cost = res.numbers["seconds_per_evaluation"][n]
+        print(f"fig3 boundary N={n}: " + ", ".join(f"{k}: M = {v:.5f}" for k, v in b.items())
+              + f";  {cost * 1e6:.2f} us per evaluation")
     return 0
 
 
@@ -120,6 +148,11 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--json", action="store_true", help="print one JSON object")
     c.set_defaults(func=_coeffs)
     _add_phase(sub)
+    v = sub.add_parser("convergence", help="D0*, D*, D^T*, Lambda vs Sonine order N (fig2 peak, fig3 points), "
+                       "fig3 boundary per N, cost per N")
+    v.add_argument("--out", default=figures_cli.DEFAULT_OUT,
+                   help=f"output directory (default ./{figures_cli.DEFAULT_OUT})")
+    v.set_defaults(func=_convergence)
     figures_cli.add_parser(sub)
     dsmc_cli.add_parser(sub)
     return parser

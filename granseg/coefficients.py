@@ -10,6 +10,7 @@ from dataclasses import dataclass, fields as dc_fields
 import numpy as np
 
 from . import chain
+from .parameters import DEFAULT_ORDER
 
 #: Attributes of :class:`TransportCoefficients` (and keys of ``granseg coeffs --json``).
 COEFFICIENT_FIELDS = (
@@ -46,7 +47,7 @@ class TransportCoefficients:
     D0_star: np.ndarray | float
     D_star: np.ndarray | float
     DT_star: np.ndarray | float
-    order: int = 1
+    order: int = DEFAULT_ORDER
 
     def as_dict(self) -> dict[str, float | list]:
         """Plain-Python values (floats or nested lists) keyed by attribute name."""
@@ -57,12 +58,14 @@ def _unwrap(a: np.ndarray):
     return float(a) if a.ndim == 0 else a
 
 
-def coefficients(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None, order: int = 1,
+def coefficients(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None, order: int = DEFAULT_ORDER,
                  *, dgamma: bool = True, equipartition: bool = False) -> TransportCoefficients:
     """Temperature ratio and diffusion coefficients D0*, D*, D^T* of the intruder.
 
     d: 2 or 3; M = m0/m > 0; omega = sigma0/sigma > 0; phi in [0, 0.64) for spheres;
-    alpha, alpha0 in (0, 1] (alpha0 defaults to alpha); order: Sonine order (1 or 2).
+    alpha, alpha0 in (0, 1] (alpha0 defaults to alpha); order: Sonine order, 1 ... 6
+    (default DEFAULT_ORDER = 4, converged to 1 % in Lambda over the paper's figure windows;
+    1 and 2 are the paper's closed forms).
     dgamma=False drops d gamma/d phi from D* (the criterion of the paper's Ref. [G08]);
     equipartition=True imposes T0 = T. Arrays broadcast against each other.
     """
@@ -71,7 +74,7 @@ def coefficients(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None, 
 
 
 def thermal_diffusion_factor(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None,
-                             gstar=0.0, order: int = 1, *, dgamma: bool = True,
+                             gstar=0.0, order: int = DEFAULT_ORDER, *, dgamma: bool = True,
                              equipartition: bool = False) -> np.ndarray | float:
     """Lambda = [beta D^T* - (p* + g*)(D0* + D*)] / (beta D0*)              (4)
 
@@ -86,7 +89,7 @@ def thermal_diffusion_factor(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, a
 
 
 def coefficients_and_lambda(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None,
-                            gstar=0.0, order: int = 1, *, dgamma: bool = True,
+                            gstar=0.0, order: int = DEFAULT_ORDER, *, dgamma: bool = True,
                             equipartition: bool = False) -> tuple[TransportCoefficients, np.ndarray | float]:
     """(coefficients, Lambda) from one pass of the chain; arguments as in
     :func:`thermal_diffusion_factor`."""

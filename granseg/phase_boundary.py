@@ -24,7 +24,7 @@ from scipy.optimize import brentq
 
 from . import chain
 from .chain import PointLambda
-from .parameters import Parameters, prepare
+from .parameters import DEFAULT_ORDER, Parameters, prepare
 
 #: Region names by the sign of Lambda.
 LABELS = {1: "BNE", -1: "RBNE"}
@@ -192,7 +192,7 @@ def _check_window(name: str, rng, *, lo_bound: float = 0.0) -> tuple[float, floa
 
 
 def phase_diagram(d: int = 3, phi: float = 0.1, alpha: float = 0.8, alpha0: float | None = None,
-                  gstar: float = 0.0, order: int = 1, *, dgamma: bool = True,
+                  gstar: float = 0.0, order: int = DEFAULT_ORDER, *, dgamma: bool = True,
                   equipartition: bool = False,
                   omega_range: tuple[float, float] = _DEFAULT_OMEGA_RANGE,
                   M_range: tuple[float, float] = _DEFAULT_M_RANGE,

@@ -88,3 +88,45 @@ def test_orders_1_2_unchanged_by_the_driver_split():
         ref = hs.evaluate_mp(order, D3, s)
         for name, x in zip(("D0_star", "DT_star", "D_star"), got):
             assert abs(x - float(ref[name])) <= 1e-13 * abs(float(ref[name])), (order, name)
+
+
+def _window_error(order, top):
+    """Largest change of Lambda from ``order`` to ``top`` over the windows of fig2 (relative to
+    max |Lambda| on each curve) and of fig3-fig6 (relative, where |Lambda| > 5 % of its max)."""
+    import math
+
+    T = granseg.thermal_diffusion_factor
+    w = np.linspace(0.5, 5, 46)
+    errs = []
+    for a, a0 in ((0.7, 0.7), (0.5, 0.9)):
+        ref = T(3, w**3, w, 0.0, a, a0, 0.0, top)
+        errs.append(np.max(np.abs(T(3, w**3, w, 0.0, a, a0, 0.0, order) - ref)) / np.max(np.abs(ref)))
+    W, Mg = np.meshgrid(np.linspace(0.5, 5, 24), np.geomspace(0.1, 100, 31))
+    for phi, a, g in ((0.1, 0.8, 0.0), (0.5, 0.8, 0.0), (0.2, 0.9, -math.inf), (0.1, 0.5, 0.0), (0.1, 0.9, 0.0)):
+        ref = T(3, Mg, W, phi, a, None, g, top)
+        big = np.abs(ref) > 0.05 * np.max(np.abs(ref))
+        errs.append(np.max(np.abs(T(3, Mg, W, phi, a, None, g, order) - ref)[big] / np.abs(ref)[big]))
+    return max(errs)
+
+
+def test_default_order_is_the_lowest_converged_to_one_percent():
+    """The documented choice of granseg.parameters.DEFAULT_ORDER: within 1 % of the highest
+    emitted order over the figure windows, and the order below it is not."""
+    from granseg.parameters import DEFAULT_ORDER
+
+    top = chain.orders(3)[-1]
+    assert _window_error(DEFAULT_ORDER, top) < 0.01
+    assert _window_error(DEFAULT_ORDER - 1, top) > 0.01
+    assert granseg.coefficients(M=2, omega=1.5, phi=0.1, alpha=0.8).order == DEFAULT_ORDER
+
+
+def test_fig3_boundary_settles_from_the_second_order_on():
+    """Regression guard of the study's finding (docs/FINDINGS.md F8): at phi = 0.1, alpha = 0.8,
+    g* = 0, omega = 2 the first-order boundary M = 4.68 moves to 1.615 at N = 2, and every later
+    order moves it by less than 0.5 %, by less each time from N = 3 on."""
+    from granseg.figures.convergence import fig3_boundary
+
+    b = [fig3_boundary(2.0, n) for n in chain.orders(3)]
+    assert abs(b[0] - 4.68) < 0.01 and abs(b[1] - 1.615) < 0.001
+    steps = np.abs(np.diff(b[1:]))
+    assert np.all(steps / b[1] < 0.005) and steps[-1] < steps[0]

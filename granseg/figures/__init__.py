@@ -1,7 +1,8 @@
 """The paper's figures, each as a PNG and a CSV of every plotted series.
 
     make(name, out, budget="fast") -> FigureResult       one figure
-    NAMES                                                 the nine figure labels, paper order
+    NAMES                                                 the paper's nine figure labels, paper order, then
+                                                          ``convergence`` (beyond the paper: the Sonine order study)
 
 Figure labels are the paper's: ``fign1``, ``fign2`` (temperature ratio), ``mu2``, ``mu15``
 (D0 vs DSMC), ``fig2`` (dilute Lambda), ``fig3``-``fig6`` (BNE/RBNE phase diagrams).
@@ -14,7 +15,7 @@ import time
 from pathlib import Path
 from typing import Callable
 
-from . import diffusion, dilute_lambda, phase, temperature
+from . import convergence, diffusion, dilute_lambda, phase, temperature
 from ._common import FigureResult
 from .dsmc_points import check_budget
 
@@ -29,6 +30,8 @@ REGISTRY: dict[str, tuple[Callable[..., FigureResult], str]] = {
     "fig4": (phase.build_fig4, "phase diagram phi = 0.5, g* = 0, alpha = 0.8"),
     "fig5": (phase.build_fig5, "phase diagram phi = 0.2, |g*| -> inf, alpha = 0.9"),
     "fig6": (phase.build_fig6, "phase diagrams phi = 0.1, g* = 0, alpha = 0.5, 0.9, and T0 = T"),
+    # beyond the paper
+    "convergence": (convergence.build_convergence, "D0*, D*, D^T*, Lambda vs Sonine order N; fig3 boundary per N; cost"),
 }
 NAMES = tuple(REGISTRY)
 

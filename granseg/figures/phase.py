@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..parameters import DEFAULT_ORDER
 from ..phase_boundary import PhaseDiagram, phase_diagram
 from ._common import (SONINE1, SONINE1_NO_DGAMMA, SONINE2, FigureResult, agg_figure, finish,
                       note_missing, save_png, write_csv)
@@ -183,7 +184,7 @@ def build_fig6(out, budget="fast", progress=None):
 
 
 def build_phase(out: Path, *, phi: float, alpha: float, alpha0=None, gstar: float = 0.0,
-                order: int = 1, dgamma: bool = True, equipartition: bool = False,
+                order: int = DEFAULT_ORDER, dgamma: bool = True, equipartition: bool = False,
                 grid=GRID) -> tuple[PhaseDiagram, Path, Path]:
     """``granseg phase``: one diagram, PNG + CSV named by its parameters."""
     pd = phase_diagram(3, phi, alpha, alpha0, gstar, order, dgamma=dgamma, equipartition=equipartition,
@@ -208,5 +209,8 @@ def build_phase(out: Path, *, phi: float, alpha: float, alpha0=None, gstar: floa
     out.mkdir(parents=True, exist_ok=True)
     png = save_png(fig, out / f"{stem}.png")
     params = dict(phi=s["phi"], alpha=s["alpha"], alpha0=s["alpha0"], gstar=s["gstar"], order=order)
-    csv = write_csv(out / f"{stem}.csv", PHASE_COLUMNS, phase_rows(dias), _header("phase", params, dias))
+    header = _header("phase", params, dias) + [
+        f"Sonine order {order} (package default {DEFAULT_ORDER}: the lowest converged to 1 % in Lambda "
+        "over the windows of fig2-fig6; see `granseg convergence`)"]
+    csv = write_csv(out / f"{stem}.csv", PHASE_COLUMNS, phase_rows(dias), header)
     return pd, png, csv
