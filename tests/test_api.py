@@ -35,7 +35,7 @@ def test_broadcasting():
 
 
 def test_first_sonine_D0_is_gamma_over_nu_D():
-    c = granseg.coefficients(**POINT)
+    c = granseg.coefficients(**POINT, order=1)
     assert c.D0_star == pytest.approx(c.gamma / c.nu_D_star, rel=1e-14)  # (n2)
 
 
@@ -57,10 +57,10 @@ def test_one_pass_gives_coefficients_and_lambda():
 
 
 def test_variants():
-    full = granseg.coefficients(**POINT)
-    no_dg = granseg.coefficients(**POINT, dgamma=False)
-    eq = granseg.coefficients(**POINT, equipartition=True)
-    # dgamma=False changes D* only, by phi dgamma/nu_D* (5).
+    full = granseg.coefficients(**POINT, order=1)
+    no_dg = granseg.coefficients(**POINT, dgamma=False, order=1)
+    eq = granseg.coefficients(**POINT, equipartition=True, order=1)
+    # dgamma=False changes D* only, by phi dgamma/nu_D* (5) (first Sonine).
     assert no_dg.D0_star == full.D0_star and no_dg.DT_star == full.DT_star
     assert full.D_star - no_dg.D_star == pytest.approx(POINT["phi"] * full.dgamma_dphi / full.nu_D_star, rel=1e-12)
     assert eq.gamma == 1.0

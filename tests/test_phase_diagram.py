@@ -77,7 +77,8 @@ def test_bne_above_the_curve_without_gravity(fig3_like):
 
 
 def test_empty_window_returns_no_curve_and_says_so():
-    pd = phase_diagram(3, 0.1, 0.8, omega_range=(0.2, 0.45), M_range=(0.1, 100.0), grid=(40, 40))
+    # first Sonine: the whole window is BNE there (from the second order on a boundary enters it)
+    pd = phase_diagram(3, 0.1, 0.8, omega_range=(0.2, 0.45), M_range=(0.1, 100.0), grid=(40, 40), order=1)
     assert pd.empty and pd.branches == ()
     assert "no Lambda = 0 boundary" in pd.describe() and "BNE" in pd.describe()
     assert pd.boundary_at(0.3).size == 0
@@ -96,7 +97,7 @@ def _gamma_equals_M(omega, alpha):
 @pytest.mark.parametrize("gstar", [-0.5, -5.0, -math.inf])
 def test_dilute_first_sonine_boundary_is_gamma_equals_M(gstar):
     alpha = 0.7
-    pd = phase_diagram(3, 0.0, alpha, gstar=gstar, **WINDOW)
+    pd = phase_diagram(3, 0.0, alpha, gstar=gstar, order=1, **WINDOW)
     for w in (0.7, 1.5, 2.0, 3.0, 4.5):
         roots, exact = pd.boundary_at(w), _gamma_equals_M(w, alpha)
         assert roots.size == exact.size >= 1 and np.max(np.abs(roots - exact)) < 1e-8
