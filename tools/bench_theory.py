@@ -31,6 +31,8 @@ def _baseline(order: int):
 
     d = sp.Integer(3)
     cl = closures.CLOSURES[3]
+    if order > 2:
+        return _baseline_galerkin(order)
     coeffs = first_sonine.coefficients(d) if order == 1 else __import__(
         "derivations.second_sonine", fromlist=["x"]).coefficients(d)
     lam = tdf.thermal_diffusion_factor().subs({
@@ -52,6 +54,45 @@ def _baseline(order: int):
             g = brentq(f_res, lo, hi, args=(Mv[i], wv[i], av[i], av[i], c, c0), xtol=1e-14, rtol=1e-14)
             dg = f_dg(Mv[i], wv[i], av[i], av[i], g, c, dc, c0, dc0)
             out[i] = f_lam(Mv[i], wv[i], pv[i], av[i], av[i], g, dg, c, dc, c0, dc0, dm)
+        return out
+
+    return evaluate
+
+
+def _baseline_galerkin(order: int):
+    """Orders >= 3: the same matrix elements (derivations.higher_sonine.system) lambdified to
+    numpy, numpy.linalg.solve per point, gamma from the kernel's closures + brentq as above."""
+    import sympy as sp
+    from scipy.optimize import brentq
+
+    from derivations import closures, equation_of_state as eos, higher_sonine as hs, temperature_ratio as tr
+    from derivations.symbols import M, STATE, alpha, alpha0, chi, chi0, gamma, omega, phi
+
+    d = sp.Integer(3)
+    cl = closures.CLOSURES[3]
+    pieces = hs.system(order, d)
+    names = list(pieces)
+    f_sys = sp.lambdify(hs.SYSTEM_ARGS, [pieces[k] for k in names], "numpy")
+    f_pb = sp.lambdify(STATE, [eos.pressure(d), eos.beta(d)], "numpy")
+    f_clo = sp.lambdify((phi, omega), [cl.chi, cl.dchi, cl.chi0, cl.dchi0, cl.dmu0], "numpy")
+    f_res = sp.lambdify((gamma, M, omega, alpha, alpha0, chi, chi0), tr.residual(d), "numpy")
+    f_dg = sp.lambdify(STATE[:2] + (alpha, alpha0, gamma) + STATE[7:11], tr.dgamma_dphi(d), "numpy")
+
+    def evaluate(Mv, wv, pv, av):
+        out = np.empty(Mv.size)
+        for i in range(Mv.size):
+            c, dc, c0, dc0, dm = f_clo(pv[i], wv[i])
+            lo = Mv[i] * (1 + av[i]) / (1 + 2 * Mv[i] - av[i])
+            hi = 2 * lo + 1
+            while f_res(hi, Mv[i], wv[i], av[i], av[i], c, c0) < 0:
+                hi *= 2
+            g = brentq(f_res, lo, hi, args=(Mv[i], wv[i], av[i], av[i], c, c0), xtol=1e-14, rtol=1e-14)
+            dg = f_dg(Mv[i], wv[i], av[i], av[i], g, c, dc, c0, dc0)
+            st = (Mv[i], wv[i], pv[i], av[i], av[i], g, dg, c, dc, c0, dc0, dm)
+            v = dict(zip(names, (np.asarray(x, dtype=float) for x in f_sys(*st, Mv[i] / g, (1 + av[i]) / (1 + Mv[i])))))
+            D = hs.solve_system(v, order, g, np.linalg.solve, matmul=np.matmul)
+            p, b = f_pb(*st)
+            out[i] = (b * D["DT_star"][0] - p * (D["D0_star"][0] + D["D_star"][0])) / (b * D["D0_star"][0])
         return out
 
     return evaluate
