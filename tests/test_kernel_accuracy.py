@@ -70,7 +70,9 @@ def _points(n, seed=7):
     return Mv, wv, pv, av
 
 
-@pytest.mark.parametrize("order", granseg.chain.orders(3))
+# The closed-form orders; the Galerkin orders 3-6 are checked against 50-digit evaluation of
+# their own expressions in tests/test_sonine_kernels.py.
+@pytest.mark.parametrize("order", (1, 2))
 def test_generated_kernels_match_50_digit_evaluation(order, record_property):
     n = 1000
     Mv, wv, pv, av = _points(n)
