@@ -136,3 +136,30 @@ def test_moment_table_recomputed(d_):
     for key, entry in data["moments"].items():
         kind, p, q = key.split("/")
         assert ci._serialise(getattr(ci, ci._RAW[kind])(int(p), int(q), sp.Integer(d_))) == entry, key
+
+
+def test_gas_conductivity_sequence_is_the_classical_rigid_sphere_one():
+    """Elastic dilute gas: its own ∇T distortion (the thermal conductivity λ ∝ g_1) with
+    N - 1 Sonine polynomials. Classical rigid spheres (Chapman & Cowling, 3rd ed., ch. 9-10):
+    [λ]_2/[λ]_1 = 1 + a12²/(a11 a22 - a12²) with a11 = 4Ω22, a12 = 7Ω22 - 2Ω23,
+    a22 = (77/4)Ω22 - 7Ω23 + Ω24 and Ω22 : Ω23 : Ω24 = 1 : 4 : 20, i.e. 45/44 exactly; the
+    sequence rises to C&C's f_λ = 1.025 for rigid spheres (Pekeris & Alterman 1957: 1.02522)."""
+    at = {hs.alpha: 1, hs.chi: 1, hs.phi: 0, hs.dchi: 0}
+    g = [sp.nsimplify(hs.gas_distortions(N, D3, at)["A"][0]) for N in range(2, 7)]
+    f = [x / g[0] for x in g]
+    assert f[1] == sp.Rational(45, 44)
+    assert all(a < b for a, b in zip(f, f[1:]))
+    assert abs(float(f[-1]) - 1.025) < 5e-4 and abs(float(f[-1]) - 1.02522) < 5e-5
+
+
+def test_self_diffusion_sequence_is_the_classical_rigid_sphere_one():
+    """Tagged gas particle (M = ω = 1), elastic, dilute: D[N]/D[1] is the rigid-sphere
+    self-diffusion sequence, 59/58 at N = 2 (C&C ch. 9-10, tests/reference) rising to C&C's
+    'about 1.019' (measured here: 1.018950 at N = 6, 1.018953 at N = 7)."""
+    s = (1, 1, 0, 1, 1, 1, 0, 1, 0, 1, 0, 0)
+    with mp.workdps(40):
+        d = [hs.evaluate_mp(N, D3, s, dps=40)["D0_star"] for N in range(1, 7)]
+        r = [x / d[0] for x in d]
+        assert abs(r[1] - mp.mpf(59) / 58) < mp.mpf(10) ** -30
+        assert all(a < b for a, b in zip(r, r[1:]))
+        assert abs(r[-1] - mp.mpf("1.019")) < 1e-3
