@@ -52,7 +52,7 @@ import sympy as sp
 from . import collision_integrals as ci
 from .cooling_rates import zeta_star
 from .equation_of_state import beta, pressure
-from .symbols import STATE, alpha, alpha0, chi, chi0, d, dchi, dgamma, dmu0, gamma, omega, phi
+from .symbols import STATE, alpha, chi, chi0, d, dchi, dgamma, dmu0, gamma, omega, phi
 
 #: Highest Sonine order the package emits.
 N_MAX = 8

@@ -2,7 +2,7 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py, derivations/higher_sonine.py, derivations/tables/moments_d2.json
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 9e49a2ca330acc0f383510d36017a179a6a81ef147a7c6f94c16370b8d80a1e8
+# sources-sha256: 291f1a7e87f5b7f3604c89f463e030c82b514cbbd2a2d1c06b64ee83211d6b75
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 (no mu0)).
 

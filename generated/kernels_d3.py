@@ -2,7 +2,7 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py, derivations/higher_sonine.py, derivations/tables/moments_d3.json
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: b4a2dea02e1d129de2a6686bf03494138ed232e874c82e3e0a6c746b7f44fd1e
+# sources-sha256: 79bdf03983ff18d859b591c321c300bd0cf38a588867663f67d54430600406fe
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 3 (hard spheres: Carnahan-Starling (7.2), BMCSL (7.3), (7.4)).
 

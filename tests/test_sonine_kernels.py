@@ -4,7 +4,6 @@ corners of the parameter box; the identities that hold at every order; orders 1,
 """
 import itertools
 
-import mpmath as mp
 import numpy as np
 import pytest
 import sympy as sp

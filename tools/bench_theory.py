@@ -23,14 +23,12 @@ def _points(n: int, seed: int = 0):
 def _baseline(order: int):
     """Lambda(M, omega, phi, alpha) from sympy.lambdify (numpy) + brentq per point."""
     import sympy as sp
-    from scipy.optimize import brentq
 
-    from derivations import closures, equation_of_state as eos, first_sonine, temperature_ratio as tr
+    from derivations import equation_of_state as eos, first_sonine
     from derivations import thermal_diffusion_factor as tdf
-    from derivations.symbols import M, STATE, alpha, alpha0, chi, chi0, gamma, omega, phi
+    from derivations.symbols import STATE
 
     d = sp.Integer(3)
-    cl = closures.CLOSURES[3]
     if order > 2:
         return _baseline_galerkin(order)
     coeffs = first_sonine.coefficients(d) if order == 1 else __import__(
@@ -38,57 +36,63 @@ def _baseline(order: int):
     lam = tdf.thermal_diffusion_factor().subs({
         tdf.p: eos.pressure(d), tdf.b: eos.beta(d), tdf.D0: coeffs["D0_star"],
         tdf.D: coeffs["D_star"], tdf.DT: coeffs["DT_star"], tdf.g: 0})
-    f_clo = sp.lambdify((phi, omega), [cl.chi, cl.dchi, cl.chi0, cl.dchi0, cl.dmu0], "numpy")
-    f_res = sp.lambdify((gamma, M, omega, alpha, alpha0, chi, chi0), tr.residual(d), "numpy")
-    f_dg = sp.lambdify(STATE[:2] + (alpha, alpha0, gamma) + STATE[7:11], tr.dgamma_dphi(d), "numpy")
     f_lam = sp.lambdify(STATE, lam, "numpy")
+    state = _baseline_state()
 
     def evaluate(Mv, wv, pv, av):
-        out = np.empty(Mv.size)
-        for i in range(Mv.size):
-            c, dc, c0, dc0, dm = f_clo(pv[i], wv[i])
-            lo = Mv[i] * (1 + av[i]) / (1 + 2 * Mv[i] - av[i])
-            hi = 2 * lo + 1
-            while f_res(hi, Mv[i], wv[i], av[i], av[i], c, c0) < 0:
-                hi *= 2
-            g = brentq(f_res, lo, hi, args=(Mv[i], wv[i], av[i], av[i], c, c0), xtol=1e-14, rtol=1e-14)
-            dg = f_dg(Mv[i], wv[i], av[i], av[i], g, c, dc, c0, dc0)
-            out[i] = f_lam(Mv[i], wv[i], pv[i], av[i], av[i], g, dg, c, dc, c0, dc0, dm)
-        return out
+        return np.array([f_lam(*state(*x)) for x in zip(Mv, wv, pv, av)])
 
     return evaluate
 
 
-def _baseline_galerkin(order: int):
-    """Orders >= 3: the same matrix elements (derivations.higher_sonine.system) lambdified to
-    numpy, numpy.linalg.solve per point, gamma from the kernel's closures + brentq as above."""
+def _baseline_state():
+    """(M, omega, phi, alpha) -> the STATE tuple (alpha0 = alpha): closures lambdified to
+    numpy, gamma by scipy.optimize.brentq on the residual of (n4.1), d gamma/d phi (n7)."""
     import sympy as sp
     from scipy.optimize import brentq
 
-    from derivations import closures, equation_of_state as eos, higher_sonine as hs, temperature_ratio as tr
+    from derivations import closures, temperature_ratio as tr
     from derivations.symbols import M, STATE, alpha, alpha0, chi, chi0, gamma, omega, phi
 
     d = sp.Integer(3)
     cl = closures.CLOSURES[3]
-    pieces = hs.system(order, d)
-    names = list(pieces)
-    f_sys = sp.lambdify(hs.SYSTEM_ARGS, [pieces[k] for k in names], "numpy")
-    f_pb = sp.lambdify(STATE, [eos.pressure(d), eos.beta(d)], "numpy")
     f_clo = sp.lambdify((phi, omega), [cl.chi, cl.dchi, cl.chi0, cl.dchi0, cl.dmu0], "numpy")
     f_res = sp.lambdify((gamma, M, omega, alpha, alpha0, chi, chi0), tr.residual(d), "numpy")
     f_dg = sp.lambdify(STATE[:2] + (alpha, alpha0, gamma) + STATE[7:11], tr.dgamma_dphi(d), "numpy")
 
+    def state(Mi, wi, pi, ai):
+        c, dc, c0, dc0, dm = f_clo(pi, wi)
+        lo = Mi * (1 + ai) / (1 + 2 * Mi - ai)
+        hi = 2 * lo + 1
+        while f_res(hi, Mi, wi, ai, ai, c, c0) < 0:
+            hi *= 2
+        g = brentq(f_res, lo, hi, args=(Mi, wi, ai, ai, c, c0), xtol=1e-14, rtol=1e-14)
+        dg = f_dg(Mi, wi, ai, ai, g, c, dc, c0, dc0)
+        return (Mi, wi, pi, ai, ai, g, dg, c, dc, c0, dc0, dm)
+
+    return state
+
+
+def _baseline_galerkin(order: int):
+    """Orders >= 3: the same matrix elements (derivations.higher_sonine.system) lambdified to
+    numpy, numpy.linalg.solve per point, the state from _baseline_state."""
+    import sympy as sp
+
+    from derivations import equation_of_state as eos, higher_sonine as hs
+    from derivations.symbols import STATE
+
+    d = sp.Integer(3)
+    pieces = hs.system(order, d)
+    names = list(pieces)
+    f_sys = sp.lambdify(hs.SYSTEM_ARGS, [pieces[k] for k in names], "numpy")
+    f_pb = sp.lambdify(STATE, [eos.pressure(d), eos.beta(d)], "numpy")
+    state = _baseline_state()
+
     def evaluate(Mv, wv, pv, av):
         out = np.empty(Mv.size)
         for i in range(Mv.size):
-            c, dc, c0, dc0, dm = f_clo(pv[i], wv[i])
-            lo = Mv[i] * (1 + av[i]) / (1 + 2 * Mv[i] - av[i])
-            hi = 2 * lo + 1
-            while f_res(hi, Mv[i], wv[i], av[i], av[i], c, c0) < 0:
-                hi *= 2
-            g = brentq(f_res, lo, hi, args=(Mv[i], wv[i], av[i], av[i], c, c0), xtol=1e-14, rtol=1e-14)
-            dg = f_dg(Mv[i], wv[i], av[i], av[i], g, c, dc, c0, dc0)
-            st = (Mv[i], wv[i], pv[i], av[i], av[i], g, dg, c, dc, c0, dc0, dm)
+            st = state(Mv[i], wv[i], pv[i], av[i])
+            g = st[5]
             v = dict(zip(names, (np.asarray(x, dtype=float) for x in f_sys(*st, Mv[i] / g, (1 + av[i]) / (1 + Mv[i])))))
             D = hs.solve_system(v, order, g, np.linalg.solve, matmul=np.matmul)
             p, b = f_pb(*st)
