@@ -4,7 +4,6 @@ import inspect
 import subprocess
 import sys
 
-import pytest
 from conftest import ROOT
 
 from derivations import symbols
@@ -18,9 +17,10 @@ def test_generated_digests_are_fresh():
     assert out.returncode == 0, f"generated/ is stale; run `python -m tools.regenerate`:\n{out.stdout}{out.stderr}"
 
 
-@pytest.mark.slow
 def test_generated_modules_are_fresh():
-    """Full regeneration in memory is byte-identical to generated/ (minutes)."""
+    """Full regeneration in memory is byte-identical to generated/ (about 1.5 min on 2 cores:
+    the one check that catches a hand edit of generated/ or a printer change, so it runs in
+    the default test command, not behind the slow marker)."""
     out = subprocess.run([sys.executable, "-m", "tools.regenerate", "--check"], cwd=ROOT,
                          capture_output=True, text=True)
     assert out.returncode == 0, f"generated/ is stale; run `python -m tools.regenerate`:\n{out.stdout}{out.stderr}"
