@@ -21,7 +21,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
-from granseg.dsmc import load_scene, simulate
+from tools.dsmc_paper_points import run_or_reuse
 
 D = 2
 OMEGA = 2.0
@@ -112,17 +112,6 @@ def write(rows: list[dict], scenes: dict, data: Path) -> None:
     tmp = data / f"{STEM}.json.tmp"
     tmp.write_text(json.dumps(meta, indent=1, sort_keys=True))
     tmp.replace(data / f"{STEM}.json")
-
-
-def run_or_reuse(scene: dict, runs: Path, resume: bool, collect: bool):
-    """The result of one point: reused if finished under ``runs`` with the same scene (with
-    --resume or --collect), None if --collect and not finished, else simulated (resuming
-    from its checkpoint with --resume)."""
-    done = runs / scene["name"] / "result.json"
-    finished = done.exists() and json.loads(done.read_text())["scene"] == load_scene(scene).to_dict()
-    if collect or (resume and finished):
-        return argparse.Namespace(**json.loads(done.read_text())) if finished else None
-    return simulate(scene, out=str(runs), resume=resume, progress=True)
 
 
 def main(argv=None) -> int:

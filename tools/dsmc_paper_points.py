@@ -116,6 +116,17 @@ def write(rows: list[dict], scenes: dict, data: Path) -> None:
     tmp.replace(data / "dsmc_paper_points.json")
 
 
+def run_or_reuse(scene: dict, runs: Path, resume: bool, collect: bool, threads: int | None = None):
+    """The result of one point: reused if finished under ``runs`` with the same scene (with
+    --resume or --collect), None if --collect and not finished, else simulated (resuming
+    from its checkpoint with --resume)."""
+    done = runs / scene["name"] / "result.json"
+    finished = done.exists() and json.loads(done.read_text())["scene"] == load_scene(scene).to_dict()
+    if collect or (resume and finished):
+        return argparse.Namespace(**json.loads(done.read_text())) if finished else None
+    return simulate(load_scene(scene), out=str(runs), resume=resume, progress=True, threads=threads)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--budget", choices=sorted(PARTICLES), default="long",
@@ -141,16 +152,9 @@ def main(argv=None) -> int:
             seed += 1
             sc = scene_for(M, alpha, seed, PARTICLES[args.budget])
             t0 = time.time()
-            done = Path(args.runs) / sc["name"] / "result.json"
-            finished = done.exists() and json.loads(done.read_text())["scene"] == \
-                load_scene(sc).to_dict()
-            if args.collect or (args.resume and finished):
-                if not finished:
-                    continue
-                r = argparse.Namespace(**json.loads(done.read_text()))
-            else:
-                r = simulate(load_scene(sc), out=args.runs, resume=args.resume, progress=True,
-                             threads=args.threads)
+            r = run_or_reuse(sc, Path(args.runs), args.resume, args.collect, args.threads)
+            if r is None:
+                continue
             row = {"M": M, "alpha": alpha, "alpha0": alpha, "gamma": r.gamma,
                    "gamma_err": r.gamma_err, "D0_star": r.D0_star, "D0_star_err": r.D0_star_err,
                    "T": r.T, "a2": r.a2, "a2_intruder": r.a2_intruder,
