@@ -43,11 +43,11 @@ def test_bad_slab_input_names_the_key(key, value, match):
         load_scene(_with(**{key: value}))
 
 
-def test_periodic_with_gravity_and_dense_slab_are_refused():
+def test_periodic_with_gravity_is_refused():
+    """(A dense slab, effects.dense with phi > 0, runs the spatial Enskog collisions:
+    tests/test_enskog_slab.py.)"""
     with pytest.raises(ValueError, match=r"field\.g"):
         load_scene(_with(geometry__kind="periodic"))
-    with pytest.raises(ValueError, match=r"system\.phi"):
-        simulate(_with(effects__dense=True, system__phi=0.1), progress=False, max_blocks=1)
 
 
 def test_homogeneous_scene_has_no_slab_sections_and_set_reaches_them():

@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any, Iterator, Mapping
 
 from ..parameters import M_RANGE, OMEGA_RANGE, PHI_MAX
-from . import slab_scene
+from . import enskog_scene, slab_scene
 
 #: Defaults of every section; a key absent here is unknown.
 DEFAULTS: dict[str, dict[str, Any]] = {
@@ -45,7 +45,10 @@ DEFAULTS: dict[str, dict[str, Any]] = {
 #: Optional sections of the slab geometry (granseg.dsmc.slab_scene); a scene that names
 #: [geometry] gets all three with their defaults, a homogeneous scene none of them.
 SLAB_DEFAULTS = slab_scene.DEFAULTS
-TOP_LEVEL = {"name", "description", "sweep"} | set(DEFAULTS) | set(SLAB_DEFAULTS)
+#: Optional sections that exist only when named: [enskog] (granseg.dsmc.enskog_scene).
+OPTIONAL_DEFAULTS = enskog_scene.DEFAULTS
+TOP_LEVEL = ({"name", "description", "sweep"} | set(DEFAULTS) | set(SLAB_DEFAULTS)
+             | set(OPTIONAL_DEFAULTS))
 SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
 
 #: Upper limits of the run size (see :func:`_validate_point`); the parameter window
@@ -213,6 +216,17 @@ class Scene:
         return "".join(c if c.isalnum() or c in "-_.=," else "_" for c in self.name)
 
 
+def _section(raw: Mapping[str, Any], section: str, defaults: Mapping[str, Any]) -> dict[str, Any]:
+    """One section of raw with its defaults filled in (unknown keys raise)."""
+    given = raw.get(section, {}) or {}
+    if not isinstance(given, Mapping):
+        raise ValueError(f"{section} must be a table")
+    for key in given:
+        if key not in defaults:
+            raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
+    return {**defaults, **dict(given)}
+
+
 def from_dict(raw: Mapping[str, Any]) -> Scene:
     """Validate a scene dict (TOML layout) and fill in defaults."""
     if not isinstance(raw, Mapping):
@@ -225,22 +239,13 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
             raise ValueError(f"unknown key {key!r}; allowed top-level keys: {sorted(TOP_LEVEL)}")
     spec: dict[str, dict[str, Any]] = {}
     for section, defaults in DEFAULTS.items():
-        given = raw.get(section, {}) or {}
-        if not isinstance(given, Mapping):
-            raise ValueError(f"{section} must be a table")
-        for key in given:
-            if key not in defaults:
-                raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
-        spec[section] = {**defaults, **dict(given)}
+        spec[section] = _section(raw, section, defaults)
     if any(k in raw for k in SLAB_DEFAULTS):
         for section, defaults in SLAB_DEFAULTS.items():
-            given = raw.get(section, {}) or {}
-            if not isinstance(given, Mapping):
-                raise ValueError(f"{section} must be a table")
-            for key in given:
-                if key not in defaults:
-                    raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
-            spec[section] = {**defaults, **dict(given)}
+            spec[section] = _section(raw, section, defaults)
+    for section, defaults in OPTIONAL_DEFAULTS.items():
+        if section in raw:
+            spec[section] = _section(raw, section, defaults)
     sweep = dict(raw.get("sweep", {}) or {})
     for k, v in sweep.items():
         if k not in SWEEPABLE:
@@ -262,6 +267,7 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
             trial["system"]["alpha0"] = trial["system"]["alpha"]
         if "geometry" in trial:
             slab_scene.validate(trial)
+        enskog_scene.validate(trial)
         _validate_point(trial)
     name = str(raw.get("name", "scene"))
     return Scene(name=name, spec=spec, sweep=sweep, description=str(raw.get("description", "")))

@@ -25,6 +25,9 @@ class SlabSpec:
     intruders: bool
     gravity: bool
     walls: bool
+    #: spatial Enskog collisions (dense gas: phi > 0 with effects.dense); otherwise the
+    #: dilute (Boltzmann) collisions within a cell
+    enskog: bool = False
 
     @property
     def operators(self) -> list[str]:
@@ -39,6 +42,8 @@ class SlabSpec:
             ops.append("intruder_gas_collisions")
         if self.gravity:
             ops.append("gravity")
+        if self.enskog:
+            ops.append("enskog_spatial_collisions")
         return ops
 
     @property

@@ -11,15 +11,20 @@ def _slots(*names: str) -> MappingProxyType:
     return MappingProxyType({n: i for i, n in enumerate(names)})
 
 
-#: Per-cell state: thermostat strength, NTC majorants and remainders.
-CELL = _slots("xi2", "gmax", "gmax0", "rem_gg", "rem_ig")
+#: Per-cell state: thermostat strength, NTC majorants and remainders; the contact values
+#: chi, chi0 at the cell's time-averaged density (spatial Enskog collisions only).
+CELL = _slots("xi2", "gmax", "gmax0", "rem_gg", "rem_ig", "chi", "chi0")
 #: Cumulative tallies, one row per plane z = k dz (k = 0..ncell; rows 0 and ncell are the
 #: walls) for eflux, one row per cell for the others.
-TALLY = _slots("eflux", "eloss", "coll_gg", "coll_ig")
+#: pzz_coll: z-momentum carried across plane k by collisions (spatial Enskog collisions only).
+TALLY = _slots("eflux", "eloss", "coll_gg", "coll_ig", "pzz_coll")
 #: Global counters.
 COUNTS = _slots("cand_gg", "cand_ig", "exceed_gg", "exceed_ig", "wall_bottom", "wall_top")
 #: The parameter vector p.
-PARAMS = _slots("dt", "L", "cgg", "cig", "alpha", "alpha0", "mu", "M", "T_bottom", "T_top", "g")
+#: Spatial Enskog collisions add: the diameters sigma, sigma12 as lengths, the fraction of
+#: sigma12 at which chi0 is read.
+PARAMS = _slots("dt", "L", "cgg", "cig", "alpha", "alpha0", "mu", "M", "T_bottom", "T_top", "g",
+                "sigma", "sigma12", "contact0")
 #: Per-cell sums of one snapshot (sample): gas n, sum v_z, v^2, v_z^2, v^4, v^2 v_z;
 #: intruders n0, sum v0_z, v0^2.
 PROFILE = _slots("n", "vz", "v2", "vz2", "v4", "v2vz", "n0", "v0z", "v02")

@@ -25,7 +25,7 @@ import numpy as np
 
 from .. import thermal_diffusion_factor
 from ..reference_state import reference_state
-from . import checkpoint
+from . import checkpoint, enskog_slab
 from .outputs import RunFiles, _replace, write_result
 from .rng import rng_state
 from .scene import Scene
@@ -46,6 +46,7 @@ def spec_for(scene: Scene) -> SlabSpec:
         intruders=bool(ob["gamma"] and b["intruders"] > 0),
         gravity=bool(scene["field"]["g"] > 0),
         walls=scene.geometry == "slab",
+        enskog=enskog_slab.wants_enskog(scene),
     )
 
 
@@ -66,15 +67,16 @@ class SlabSetup:
     n_prod: int
     zeta_star: float  # (n5) of the reference state
     gamma_ref: float  # (n4.1)
+    phi: float = 0.0  # solid fraction at n_ref (> 0: spatial Enskog collisions)
+    vcell: float = 1.0  # a cell's volume (n_ref = 1)
 
 
 def setup(scene: Scene) -> SlabSetup:
     sy, b, geo, w = scene.system(), scene["budget"], scene["geometry"], scene["walls"]
     d, M, om = int(sy["d"]), sy["M"], sy["omega"]
-    if scene["effects"]["dense"] and sy["phi"] > 0:
-        raise ValueError(f"system.phi = {sy['phi']!r} is invalid; allowed: 0 in the slab "
-                         "(dilute gas: the spatial Enskog collisions are not implemented)")
-    ref = reference_state(d, M, om, 0.0, sy["alpha"], sy["alpha0"])
+    enskog = enskog_slab.wants_enskog(scene)
+    phi = float(sy["phi"]) if enskog else 0.0
+    ref = reference_state(d, M, om, phi, sy["alpha"], sy["alpha0"])
     Bd = solid_angle_factor(d)
     lam = 1.0 / (math.sqrt(2.0) * Bd)
     L = geo["length"] * lam
@@ -97,12 +99,14 @@ def setup(scene: Scene) -> SlabSetup:
     p[PARAMS["T_bottom"]] = w["T_bottom"]
     p[PARAMS["T_top"]] = w["T_top"]
     p[PARAMS["g"]] = scene["field"]["g"]
+    if enskog:
+        enskog_slab.configure(p, scene, vcell)
     spb = max(1, round(b["sample_every"] / dt))
     se = spb * dt
     return SlabSetup(d=d, M=M, ncell=ncell, L=L, dz=dz, area=area, lam_ref=lam, params=p,
                      steps_per_block=spb, n_equil=round(b["equilibration"] / se),
                      n_prod=max(b["batches"], round(b["duration"] / se)),
-                     zeta_star=ref.zeta_star, gamma_ref=ref.gamma)
+                     zeta_star=ref.zeta_star, gamma_ref=ref.gamma, phi=phi, vcell=vcell)
 
 
 def _initial_profile(scene: Scene, su: SlabSetup) -> tuple[np.ndarray, np.ndarray]:
@@ -145,7 +149,7 @@ def initial_state(scene: Scene, su: SlabSetup, spec: SlabSpec) -> dict[str, np.n
     if spec.thermostat:  # start from (n5) at the initial profile; see _update_thermostat
         cells[:, CELL["xi2"]] = _xi2_n5(su, nc, Tc)
     nb = b["batches"]
-    return {
+    st = {
         "gas": gas, "intr": intr, "rng": rng_state(b["seed"]), "cells": cells,
         "tally": np.zeros((su.ncell + 1, len(TALLY))),
         "counts": np.zeros(len(COUNTS), np.int64),
@@ -157,6 +161,9 @@ def initial_state(scene: Scene, su: SlabSetup, spec: SlabSpec) -> dict[str, np.n
         # the thermostat's measuring window: energy loss, density samples, samples, time
         "win_loss": np.zeros(su.ncell), "win_n": np.zeros(su.ncell), "win": np.zeros(2),
     }
+    if spec.enskog:
+        enskog_slab.start(st, nc, scene)
+    return st
 
 
 def _xi2_n5(su: SlabSetup, n: np.ndarray, T: np.ndarray) -> np.ndarray:
@@ -247,6 +254,7 @@ class SlabResult:
     Lambda_last: float = math.nan
     Lambda_last_err: float = math.nan
     Lambda_theory: dict[str, float] = field(default_factory=dict)
+    phi_bulk: float = 0.0  # solid fraction at the bulk's mean density (theory evaluated there)
     T: float = math.nan  # density-weighted mean over the bulk (periodic: the whole box)
     T_err: float = math.nan
     gamma: float = math.nan
@@ -320,6 +328,8 @@ def simulate_slab(sc: Scene, *, out=None, resume: bool = False, progress: bool =
                 _remove_drift(st, su.d)
             prof[:] = 0.0
             kern.sample(st["gas"], st["intr"], su.ncell, su.L, prof)
+            if spec.enskog:
+                enskog_slab.update(st, prof[:, PROFILE["n"]], su.vcell, se, sc)
             inc = st["tally"] - before
             if blk < su.n_equil:
                 if spec.intruders and blk == su.n_equil // 2:
@@ -379,6 +389,8 @@ def cell_profiles(su: SlabSetup, prof: np.ndarray, tal: np.ndarray, nsamp: float
             "q_snapshot": 0.5 * prof[:, F["v2vz"]] / nsamp / V,
             "a2": d / (d + 2) * (prof[:, F["v4"]] / N) / (prof[:, F["v2"]] / N) ** 2 - 1.0,
             "q_planes": tal[:, TALLY["eflux"]] / (su.area * tprod),
+            # z-momentum moved across each plane by (spatial Enskog) collisions
+            "pzz_coll": tal[:, TALLY["pzz_coll"]] / (su.area * tprod),
             "loss": tal[:-1, TALLY["eloss"]] / (V * tprod),
             "nu_gg": 2.0 * tal[:-1, TALLY["coll_gg"]] / (N / nsamp) / tprod,
             "nu_ig": tal[:-1, TALLY["coll_ig"]] / (N0 / nsamp) / tprod,
@@ -464,6 +476,11 @@ def statistics(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> 
         bulk = (zc >= lo) & (zc <= su.L - hi)
     else:
         bulk = np.ones(su.ncell, bool)
+    if su.phi > 0 and bulk.any():  # Enskog: the theory at the bulk's mean solid fraction
+        res.phi_bulk = float(su.phi * np.mean(pooled["n"][bulk]))
+        if spec.thermostat:
+            res.gamma_theory = reference_state(su.d, su.M, sy["omega"], res.phi_bulk,
+                                               sy["alpha"], sy["alpha0"]).gamma
     res.bulk = (float(zc[bulk].min() / su.lam_ref), float(zc[bulk].max() / su.lam_ref)) \
         if bulk.any() else res.bulk
     if bulk.sum() < 4:
@@ -572,7 +589,7 @@ def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabS
     for order in THEORY_ORDERS:
         try:
             res.Lambda_theory[str(order)] = float(thermal_diffusion_factor(
-                d=su.d, M=sy["M"], omega=sy["omega"], phi=0.0, alpha=sy["alpha"],
+                d=su.d, M=sy["M"], omega=sy["omega"], phi=res.phi_bulk, alpha=sy["alpha"],
                 alpha0=sy["alpha0"], gstar=res.gstar if np.isfinite(res.gstar) else 0.0,
                 order=order))
         except ValueError:

@@ -1,0 +1,224 @@
+"""Checks of the spatial Enskog collisions of the slab DSMC (granseg.dsmc.enskog_slab).
+
+Errors are one standard error (batch means; re-blocked jackknife for fitted numbers). Default
+run (small, seeded):
+* a dilute slab scene renders a kernel without the Enskog fragment (and the [enskog] section
+  is refused where it means nothing);
+* (1) periodic box without walls at phi = 0.2 = the homogeneous Enskog DSMC: gamma and the
+  collision frequencies per particle; the collisional z-momentum the collisions move across
+  the planes is the Enskog collisional pressure 2^(d-2) (1 + alpha) chi phi n T ((n1), chi
+  (7.2) from the generated closures);
+* (2) hydrostatic balance of an elastic gas under gravity between walls at one temperature:
+  the measured density profile is the one integrated from the Enskog pressure
+  p = n T p*(phi) (p* of granseg.reference_state, (n1)), and not the ideal-gas one;
+* energy bookkeeping with collisional transfer: in an elastic dense Fourier flow the walls'
+  heat equals the energy crossing the bulk planes (kinetic + collisional);
+* (4) null test at phi = 0.1: mechanically equivalent intruders give Lambda = 0;
+* (5) inelastic phi = 0.1: the local gamma(z) in the bulk is the theory's gamma at the local
+  phi(z), and differs measurably from the dilute gamma.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from granseg.dsmc import load_scene, simulate
+from granseg.dsmc.enskog_slab import contact0_consistent, contact_values, reduced_diameter
+from granseg.dsmc.slab_kernels import render
+from granseg.dsmc.slab_run import spec_for
+from granseg.reference_state import reference_state
+
+BUDGET = {"sample_every": 0.2, "batches": 16, "checkpoint_every": 1e9}
+
+
+def slab(name, system, geometry, budget, effects=None, walls=None, field=None, observe=True):
+    out = {"name": name, "system": {"d": 3, **system},
+           "effects": {"dense": True, **(effects or {})},
+           "observables": {"gamma": observe}, "geometry": geometry,
+           "budget": {**BUDGET, **budget}}
+    if walls:
+        out["walls"] = walls
+    if field:
+        out["field"] = field
+    return out
+
+
+def test_dilute_slab_has_no_enskog_code_and_enskog_section_is_checked():
+    dilute = load_scene(slab("d", {"phi": 0.0, "alpha": 0.8}, {"kind": "slab"},
+                             {"particles": 1000, "intruders": 100}))
+    spec = spec_for(dilute)
+    assert not spec.enskog and "enskog_spatial_collisions" not in spec.operators
+    assert "Montanero" not in render(spec) and "sig12" not in render(spec)
+    dense = spec_for(load_scene(slab("e", {"phi": 0.1, "alpha": 0.8}, {"kind": "slab"},
+                                     {"particles": 1000, "intruders": 100})))
+    assert dense.enskog and "sig12 * e2" in render(dense)
+    with pytest.raises(ValueError, match=r"enskog\.contact0"):
+        load_scene({**slab("x", {"phi": 0.1}, {"kind": "slab"}, {"particles": 1000}),
+                    "enskog": {"contact0": 2.0}})
+    with pytest.raises(ValueError, match="enskog"):
+        load_scene({**slab("x", {"phi": 0.0}, {"kind": "slab"}, {"particles": 1000}),
+                    "enskog": {"contact0": 0.5}})
+
+
+def test_diameter_and_consistent_contact_point():
+    """n sigma^3 = 6 phi/pi; the consistent contact fraction is 1/2 for equal spheres (the
+    one-component Enskog result, from p* and the chemical potential alike)."""
+    assert reduced_diameter(3, 0.1) == pytest.approx(0.6 / math.pi)
+    assert reduced_diameter(2, 0.1) == pytest.approx(0.4 / math.pi)
+    assert contact0_consistent(3, 0.1, 1.0) == pytest.approx(0.5, abs=1e-12)
+    assert contact0_consistent(3, 0.3, 1.0) == pytest.approx(0.5, abs=1e-12)
+    chi, chi0 = contact_values(3, np.array([0.2]), 1.0)
+    assert chi[0] == pytest.approx(reference_state(3, 1.0, 1.0, 0.2, 1.0).chi)
+    assert chi0[0] == pytest.approx(chi[0])
+
+
+def test_periodic_box_equals_homogeneous_enskog_dsmc():
+    """(1) phi = 0.2, M = omega = 2, alpha = 0.8: gamma within 3.5 combined errors, the
+    collision frequencies per particle within 1 % (counts ~1e6; T fluctuates by < 0.3 %),
+    and the collisional pressure within 3.5 errors and 2 % of the Enskog value (its
+    non-Gaussian correction ~ a2 is a few 0.1 %). dt = 0.005/nu: gamma's own O(dt) error
+    is then below its statistical one."""
+    sy = {"d": 3, "M": 2.0, "omega": 2.0, "alpha": 0.8, "phi": 0.2}
+    box = simulate(slab("box", sy, {"kind": "periodic", "length": 10.0, "cells": 40},
+                        {"particles": 4000, "intruders": 4000, "equilibration": 3.0,
+                         "duration": 10.0, "seed": 3, "dt": 0.005, "batches": 10}),
+                   progress=False)
+    hom = simulate({"name": "hom", "system": sy, "effects": {"dense": True},
+                    "budget": {"particles": 4000, "intruders": 4000, "dt": 0.0025,
+                               "sample_every": 0.2, "equilibration": 3.0, "duration": 10.0,
+                               "batches": 10, "seed": 12}}, progress=False)
+    assert abs(box.gamma - hom.gamma) < 3.5 * math.hypot(box.gamma_err, hom.gamma_err)
+    assert box.gamma_err < 0.003 * box.gamma
+    assert abs(box.nu_coll_gas / hom.nu_coll_gas - 1) < 0.01
+    assert abs(box.nu_coll_intruder / hom.nu_coll_intruder - 1) < 0.01
+    pr = box.profiles
+    ref = reference_state(3, 2.0, 2.0, 0.2, 0.8)
+    nT = float(np.mean(pr["n"] * pr["T"]))
+    pc = pr["pzz_coll"][:-1]  # planes 0 .. ncell-1 (plane ncell is plane 0)
+    ratio = float(np.mean(pc)) / nT
+    err = float(np.std(pc) / math.sqrt(pc.size)) / nT  # planes nearly independent here
+    expect = 2.0 * 1.8 * ref.chi * 0.2  # 2^(d-2) (1 + alpha) chi phi
+    assert ref.p_star - 1.0 == pytest.approx(expect, rel=1e-12)
+    assert abs(ratio - expect) < max(3.5 * err, 0.0) + 0.02 * expect
+
+
+def eos_profile(z, n_meas, phi, T, g):
+    """n(z) of a gas at rest at temperature T under gravity g with the Enskog pressure
+    p = n T p*(phi n/n_ref) (p* from granseg.reference_state): dp = -n g dz, i.e.
+    h(n(z)) = h(n(z_0)) - g (z - z_0) with h(n) = int dp/n, the constant fixed so that the
+    profile holds the measured number of particles."""
+    from scipy.optimize import brentq
+
+    grid = np.linspace(0.02, min(0.6 / phi, 1.6 * n_meas.max() + 0.5), 1500)
+    pstar = np.array([reference_state(3, 1.0, 1.0, phi * x, 1.0).p_star for x in grid])
+    p = grid * T * pstar
+    h = np.concatenate([[0.0], np.cumsum(np.diff(p) / (0.5 * (grid[1:] + grid[:-1])))])
+
+    def profile(h0):
+        return np.interp(h0 - g * (z - z[0]), h, grid)
+
+    h0 = brentq(lambda x: profile(x).sum() - n_meas.sum(), h[1], h[-1] + g * (z[-1] - z[0]))
+    return profile(h0)
+
+
+@pytest.mark.parametrize("phi,g,length,duration,span", [(0.2, 0.3, 20.0, 15.0, (0.165, 0.22))])
+def test_hydrostatic_balance_follows_the_enskog_equation_of_state(phi, g, length, duration,
+                                                                  span):
+    """(2) Elastic gas between walls at T = 1/2 under gravity: over the bulk (2 sigma from the
+    walls, where the wall's contact layer sits) the density, averaged in 8 bins, follows the
+    profile integrated from the Enskog p(n) within 3.5 errors per bin; the ideal-gas profile
+    (no collisional transfer of momentum) misses by many errors. Also the total dp_zz/dz
+    (kinetic + collisional, measured) balances -n g in the bulk to 5 %."""
+    L = length
+    r = simulate(slab("hydro", {"phi": phi, "alpha": 1.0},
+                      {"kind": "slab", "length": L, "cells": int(3 * L), "bulk_margin": 1.0},
+                      {"particles": int(200 * L), "intruders": 0, "equilibration": 4.0,
+                       "duration": duration, "seed": 5, "dt": 0.005, "sample_every": 0.1},
+                      effects={"thermostat": False}, walls={"T_bottom": 0.5, "T_top": 0.5},
+                      field={"g": g}, observe=False), progress=False)
+    pr = r.profiles
+    lam_ref = 1.0 / (math.sqrt(2.0) * math.pi)
+    z = pr["z"] * lam_ref
+    sig = reduced_diameter(3, phi)
+    bulk = (z > 2 * sig) & (z < L * lam_ref - 2 * sig)
+    nb = 8
+    idx = np.array_split(np.flatnonzero(bulk), nb)
+    zb = np.array([z[i].mean() for i in idx])
+    nm = np.array([pr["n"][i].mean() for i in idx])
+    ne = np.array([pr["n_err"][i].mean() for i in idx])  # neighbouring cells correlate
+    T = float(np.mean(pr["T"][bulk]))
+    assert abs(T - 0.5) < 0.02
+    dense = eos_profile(zb, nm, phi, T, g)
+    ideal = nm.sum() * np.exp(-g * (zb - zb.mean()) / T) / np.exp(-g * (zb - zb.mean()) / T).sum()
+    assert phi * nm.min() < span[0] and phi * nm.max() > span[1]  # the range it tests
+    assert np.all(np.abs(nm - dense) < 3.5 * ne), (nm, dense, ne)
+    assert np.max(np.abs(nm - ideal) / ne) > 8.0
+    # momentum balance on the planes: p_zz(kinetic, cells) + p_zz(collisional, planes)
+    pk = 0.5 * (pr["pzz"][:-1] + pr["pzz"][1:])  # at the interior planes 1 .. ncell-1
+    ptot = pk + pr["pzz_coll"][1:-1]
+    zp = pr["z_planes"][1:-1] * lam_ref
+    sel = (zp > 2 * sig) & (zp < L * lam_ref - 2 * sig)
+    drop = ptot[sel][0] - ptot[sel][-1]
+    ncells = pr["n"][(z > zp[sel][0]) & (z < zp[sel][-1])]
+    dz = z[1] - z[0]
+    assert drop == pytest.approx(g * ncells.sum() * dz, rel=0.03)
+
+
+def test_wall_heat_equals_plane_crossings_with_collisional_transfer():
+    """Elastic dense Fourier flow (phi = 0.1): the energy the bottom wall gives, the energy the
+    top wall takes and the energy crossing the bulk planes (kinetic + collisional) per unit
+    area and time agree to within the bound on the change of the energy content,
+    4 sqrt(N d/2) T_bottom / (A t); without the collisional part the plane flux would be
+    ~ 20 % lower at this density (its share of the Enskog conductivity)."""
+    N, L, tprod = 5000, 20.0, 30.0
+    r = simulate(slab("fourier", {"phi": 0.1, "alpha": 1.0},
+                      {"kind": "slab", "length": L, "cells": 80},
+                      {"particles": N, "intruders": 0, "equilibration": 10.0,
+                       "duration": tprod, "seed": 31, "dt": 0.01},
+                      effects={"thermostat": False}, walls={"T_bottom": 0.8, "T_top": 0.3},
+                      observe=False), progress=False)
+    area = N / (L / (math.sqrt(2) * math.pi))
+    bound = 4 * math.sqrt(N * 1.5) * 0.8 / (area * tprod)
+    assert r.q_planes > 10 * bound
+    assert abs(r.q_wall_bottom - r.q_planes) < bound
+    assert abs(r.q_wall_top - r.q_planes) < bound
+
+
+NULL_SLAB = {"kind": "slab", "length": 20.0, "cells": 80, "bulk_margin": 3.0}
+
+
+def test_null_mechanically_equivalent_intruders_phi_01():
+    """(4) phi = 0.1, alpha = alpha0 = 0.8, M = omega = 1: Lambda = 0 within 3.5 sigma with
+    sigma < 0.06 (the fig3 Lambdas are 0.1-1), gamma = 1 within 3.5 sigma."""
+    r = simulate(slab("null", {"M": 1.0, "omega": 1.0, "alpha": 0.8, "phi": 0.1}, NULL_SLAB,
+                      {"particles": 4000, "intruders": 6000, "equilibration": 20.0,
+                       "duration": 40.0, "seed": 21, "dt": 0.02},
+                      walls={"T_bottom": 0.7, "T_top": 0.35}), progress=False)
+    assert r.Lambda_status == "measured", r.Lambda_status
+    assert r.Lambda_err < 0.06
+    assert abs(r.Lambda) < 3.5 * r.Lambda_err
+    assert abs(r.gamma - 1.0) < 3.5 * r.gamma_err
+    assert r.Lambda_theory["2"] == pytest.approx(0.0, abs=1e-10)
+
+
+def test_local_gamma_is_theory_at_local_phi():
+    """(5) phi = 0.1, M = 2.5, omega = 2, alpha = 0.8, walls 0.8/0.3 (phi(z) from ~0.06 to
+    ~0.14): gamma(z), averaged in 4 bulk bins, equals reference_state's gamma at each bin's
+    phi within 3.5 errors; the dilute gamma (1.2 % higher) is excluded at the slab's mean."""
+    r = simulate(slab("gz", {"M": 2.5, "omega": 2.0, "alpha": 0.8, "phi": 0.1}, NULL_SLAB,
+                      {"particles": 4000, "intruders": 8000, "equilibration": 10.0,
+                       "duration": 25.0, "seed": 23, "dt": 0.01},
+                      walls={"T_bottom": 0.8, "T_top": 0.3}), progress=False)
+    pr = r.profiles
+    z = pr["z"]
+    bulk = (z >= r.bulk[0]) & (z <= r.bulk[1])
+    idx = np.array_split(np.flatnonzero(bulk), 4)
+    for i in idx:
+        w = pr["n0"][i]
+        gam = float(np.sum(w * pr["gamma"][i]) / w.sum())
+        err = float(np.sqrt(np.sum((w * pr["gamma_err"][i]) ** 2)) / w.sum())
+        phi_loc = 0.1 * float(pr["n"][i].mean())
+        theory = reference_state(3, 2.5, 2.0, phi_loc, 0.8).gamma
+        assert abs(gam - theory) < 3.5 * err + 1e-3, (phi_loc, gam, err, theory)
+    dilute = reference_state(3, 2.5, 2.0, 0.0, 0.8).gamma
+    assert abs(r.gamma - dilute) > 4 * r.gamma_err
