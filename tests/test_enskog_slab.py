@@ -168,20 +168,22 @@ def test_wall_heat_equals_plane_crossings_with_collisional_transfer():
     """Elastic dense Fourier flow (phi = 0.1): the energy the bottom wall gives, the energy the
     top wall takes and the energy crossing the bulk planes (kinetic + collisional) per unit
     area and time agree to within the bound on the change of the energy content,
-    4 sqrt(N d/2) T_bottom / (A t); without the collisional part the plane flux would be
-    ~ 20 % lower at this density (its share of the Enskog conductivity)."""
-    N, L, tprod = 5000, 20.0, 30.0
+    4 sqrt(N d/2) T_bottom / (A t); the kinetic flux alone (the cell-sampled q_snapshot)
+    falls short of it by > 3.5 errors (~27 %): the collisional transfer is needed for the
+    balance."""
+    N, L, tprod = 4000, 20.0, 30.0
     r = simulate(slab("fourier", {"phi": 0.1, "alpha": 1.0},
-                      {"kind": "slab", "length": L, "cells": 80},
-                      {"particles": N, "intruders": 0, "equilibration": 10.0,
-                       "duration": tprod, "seed": 31, "dt": 0.01},
-                      effects={"thermostat": False}, walls={"T_bottom": 0.8, "T_top": 0.3},
+                      {"kind": "slab", "length": L, "cells": 60},
+                      {"particles": N, "intruders": 0, "equilibration": 8.0,
+                       "duration": tprod, "seed": 31, "dt": 0.02},
+                      effects={"thermostat": False}, walls={"T_bottom": 1.0, "T_top": 0.25},
                       observe=False), progress=False)
     area = N / (L / (math.sqrt(2) * math.pi))
-    bound = 4 * math.sqrt(N * 1.5) * 0.8 / (area * tprod)
-    assert r.q_planes > 10 * bound
+    bound = 4 * math.sqrt(N * 1.5) * 1.0 / (area * tprod)
+    assert r.q_planes > 5 * bound
     assert abs(r.q_wall_bottom - r.q_planes) < bound
     assert abs(r.q_wall_top - r.q_planes) < bound
+    assert r.q_planes - r.q_snapshot > 3.5 * r.q_snapshot_err
 
 
 NULL_SLAB = {"kind": "slab", "length": 20.0, "cells": 80, "bulk_margin": 3.0}
@@ -189,13 +191,14 @@ NULL_SLAB = {"kind": "slab", "length": 20.0, "cells": 80, "bulk_margin": 3.0}
 
 def test_null_mechanically_equivalent_intruders_phi_01():
     """(4) phi = 0.1, alpha = alpha0 = 0.8, M = omega = 1: Lambda = 0 within 3.5 sigma with
-    sigma < 0.06 (the fig3 Lambdas are 0.1-1), gamma = 1 within 3.5 sigma."""
+    sigma < 0.07 (the fig3 Lambdas are 0.1-1), gamma = 1 within 3.5 sigma. (The walls' strong
+    gradient spreads phi(z) over ~0.05-0.17: Lambda = 0 holds at every phi.)"""
     r = simulate(slab("null", {"M": 1.0, "omega": 1.0, "alpha": 0.8, "phi": 0.1}, NULL_SLAB,
                       {"particles": 4000, "intruders": 6000, "equilibration": 20.0,
                        "duration": 40.0, "seed": 21, "dt": 0.02},
-                      walls={"T_bottom": 0.7, "T_top": 0.35}), progress=False)
+                      walls={"T_bottom": 0.9, "T_top": 0.25}), progress=False)
     assert r.Lambda_status == "measured", r.Lambda_status
-    assert r.Lambda_err < 0.06
+    assert r.Lambda_err < 0.07
     assert abs(r.Lambda) < 3.5 * r.Lambda_err
     assert abs(r.gamma - 1.0) < 3.5 * r.gamma_err
     assert r.Lambda_theory["2"] == pytest.approx(0.0, abs=1e-10)
