@@ -12,8 +12,8 @@ import pytest
 
 import granseg
 from granseg.cli import main
-from granseg.figures import NAMES, REGISTRY, diffusion, dilute_lambda, dsmc_points, phase, slab_lambda, \
-    temperature
+from granseg.figures import NAMES, REGISTRY, diffusion, dilute_lambda, dsmc_points, enskog_fig3, phase, \
+    slab_lambda, temperature
 
 HAS_ORDER2 = 2 in granseg.kernels.orders(3)
 needs_order2 = pytest.mark.skipif(not HAS_ORDER2, reason="second Sonine (order 2) not available yet: "
@@ -205,6 +205,7 @@ def test_mu_heavy_intruder_sonine_orders_indistinguishable():
 def no_dsmc(monkeypatch):
     monkeypatch.setattr(dsmc_points, "points", lambda *a, **k: ([], "DSMC: skipped in the test"))
     monkeypatch.setattr(slab_lambda, "fast_points", lambda *a, **k: [])
+    monkeypatch.setattr(enskog_fig3, "fast_points", lambda *a, **k: [])
 
 
 def test_reproduce_writes_every_figure_and_a_summary(tmp_path, capsys, no_dsmc):

@@ -59,13 +59,15 @@ def kernel_rate(scene: dict, seconds: float) -> float:
     return (coll() - c0) / el
 
 
-def slab_rate(n: int, seconds: float) -> float:
+def slab_rate(n: int, seconds: float, raw: dict | None = None) -> float:
     """Collisions per CPU-second of the slab kernel at the fig2 point omega = 1.6 (the
-    shipped geometry: L = 50 mean free paths, 250 cells, walls 0.8/0.25, dt = 0.025/nu)."""
+    shipped geometry: L = 50 mean free paths, 250 cells, walls 0.8/0.25, dt = 0.025/nu),
+    or at the slab scene raw."""
     from granseg.dsmc import slab_run as sr
+    from granseg.dsmc.slab_layout import TALLY
     from granseg.figures.slab_lambda import scene_for
 
-    raw = scene_for(1.6, 0.7, 0.7, 0.0, "long", 1)
+    raw = raw or scene_for(1.6, 0.7, 0.7, 0.0, "long", 1)
     raw["budget"].update(particles=n, intruders=n)
     sc = load_scene(raw)
     su, spec = sr.setup(sc), sr.spec_for(sc)
@@ -75,7 +77,7 @@ def slab_rate(n: int, seconds: float) -> float:
     args = lambda: (st["gas"], st["intr"], st["rng"], st["cells"], st["tally"],  # noqa: E731
                     st["counts"], su.params, *work)
     step = k.advance(200, 0, *args())
-    coll = lambda: float(st["tally"][:, 2:].sum())  # noqa: E731  (coll_gg, coll_ig per cell)
+    coll = lambda: float(st["tally"][:, [TALLY["coll_gg"], TALLY["coll_ig"]]].sum())  # noqa: E731
     c0 = coll()
     t0 = time.process_time()
     while time.process_time() - t0 < seconds:
@@ -143,6 +145,14 @@ def main(argv=None) -> int:
     print(f"{'homogeneous kernel, dilute, omega = 1.6, M = omega^3':55s} {h:14.3g}")
     print(f"{'slab kernel, same point (dt = 0.025/nu, 250 cells)':55s} {sl:14.3g} "
           f"{'':13s} {sl / h:7.2f} (slab / homogeneous)")
+    from granseg.figures.enskog_fig3 import scene_for as enskog_scene
+    dense = {"system": {"d": 3, "M": 2.5, "omega": 2.0, "phi": 0.1, "alpha": 0.8},
+             "budget": {"particles": args.particles, "intruders": args.particles}}
+    hd = kernel_rate(dense, args.seconds)
+    es = slab_rate(args.particles, args.seconds, enskog_scene(2.0, 2.5, "long", 0))
+    print(f"{'homogeneous kernel, Enskog, phi = 0.1, omega = 2, M = 2.5':55s} {hd:14.3g}")
+    print(f"{'Enskog slab kernel, same point (fig3 scene, 120 cells)':55s} {es:14.3g} "
+          f"{'':13s} {es / hd:7.2f} (Enskog slab / homogeneous)")
     if not args.no_compile:
         (cw, cc), (hw, hc) = compile_times()
         print(f"JIT (import + render + compile + tiny run): cold cache {cw:.1f} s wall / "

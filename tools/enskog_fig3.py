@@ -49,29 +49,26 @@ def main(argv=None) -> int:
     ap.add_argument("--workers", type=int, default=1)
     args = ap.parse_args(argv)
     pts = [tuple(float(x) for x in p.split(":")) for p in args.points.split(",")]
-    data = Path(args.data) if args.budget == "long" else Path(args.runs)
-    old = {}
-    if (data / "enskog_fig3.json").exists():
+    index = {p: i for i, p in enumerate(POINTS)}  # seeds follow the point, not the list
+    data = Path(args.data) if args.budget.startswith("long") else Path(args.runs)
+    rows: dict[tuple, tuple[dict, dict]] = {}
+    if (data / "enskog_fig3.json").exists():  # keep every stored point, by (omega, M)
         prev = json.loads((data / "enskog_fig3.json").read_text())
-        old = {json.dumps(s, sort_keys=True): r for s, r in zip(prev["scenes"], prev["points"])}
-    done = {json.dumps(s, sort_keys=True): (s, r) for s, r in
-            ((s, old[json.dumps(s, sort_keys=True)]) for s in
-             (scene_for(w, m, args.budget, i) for i, (w, m) in enumerate(pts)))
-            if json.dumps(s, sort_keys=True) in old} if old else {}
-    todo = [(scene_for(w, m, args.budget, i), args.runs, args.resume)
-            for i, (w, m) in enumerate(pts)]
-    todo = [t for t in todo if json.dumps(t[0], sort_keys=True) not in done]
-    results = dict(done)
+        rows = {(r["omega"], r["M"]): (s, r) for s, r in zip(prev["scenes"], prev["points"])}
+    todo = []
+    for w, m in pts:
+        sc = scene_for(w, m, args.budget, index.get((w, m), len(POINTS)))
+        old = rows.get((w, m))
+        if old is None or json.dumps(old[0], sort_keys=True) != json.dumps(sc, sort_keys=True):
+            todo.append((sc, args.runs, args.resume))
     with ProcessPoolExecutor(max_workers=max(1, args.workers)) as ex:
         for sc, row in ex.map(_run, todo):
-            results[json.dumps(sc, sort_keys=True)] = (sc, row)
+            rows[(row["omega"], row["M"])] = (sc, row)
             print(f"omega={row['omega']:g} M={row['M']:g}: Lambda = {row['Lambda']:.4f} ± "
                   f"{row['Lambda_err']:.4f} ({row['status']}); theory 1: "
                   f"{row['Lambda_sonine1']:.4f}, 2: {row['Lambda_sonine2']:.4f}; phi_bulk = "
                   f"{row['phi_bulk']:.4f}; {row['wall_time']:.0f} s", flush=True)
-            order = [json.dumps(scene_for(w, m, args.budget, i), sort_keys=True)
-                     for i, (w, m) in enumerate(pts)]
-            got = [results[k] for k in order if k in results]
+            got = [rows[k] for k in sorted(rows, key=lambda k: index.get(k, len(POINTS)))]
             write_rows([r for _s, r in got], [s for s, _r in got], data)
     return 0
 

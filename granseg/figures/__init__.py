@@ -5,7 +5,8 @@
 
 Figure labels are the paper's: ``fign1``, ``fign2`` (temperature ratio), ``mu2``, ``mu15``
 (D0 vs DSMC), ``fig2`` (dilute Lambda), ``fig2-dsmc`` (fig2's Lambda measured by the slab
-DSMC, beyond the paper), ``fig3``-``fig6`` (BNE/RBNE phase diagrams).
+DSMC, beyond the paper), ``fig3``-``fig6`` (BNE/RBNE phase diagrams), ``fig3-dsmc`` (fig3 with
+the sign of Lambda measured by the Enskog slab DSMC, beyond the paper).
 A series the code cannot compute yet (second Sonine order, DSMC) is named as missing
 on the plot, in the CSV header and in the result's status ("partial"), never an error.
 """
@@ -15,7 +16,7 @@ import time
 from pathlib import Path
 from typing import Callable
 
-from . import diffusion, dilute_lambda, phase, slab_lambda, temperature
+from . import diffusion, dilute_lambda, enskog_fig3, phase, slab_lambda, temperature
 from ._common import FigureResult
 from .dsmc_points import check_budget
 
@@ -29,6 +30,8 @@ REGISTRY: dict[str, tuple[Callable[..., FigureResult], str]] = {
     "fig2-dsmc": (slab_lambda.build_fig2_dsmc,
                   "Lambda vs omega measured by the slab DSMC over the Sonine 1, 2 curves"),
     "fig3": (phase.build_fig3, "phase diagram phi = 0.1, g* = 0, alpha = 0.8"),
+    "fig3-dsmc": (enskog_fig3.build_fig3_dsmc,
+                  "fig3 with the sign of Lambda measured by the Enskog slab DSMC"),
     "fig4": (phase.build_fig4, "phase diagram phi = 0.5, g* = 0, alpha = 0.8"),
     "fig5": (phase.build_fig5, "phase diagram phi = 0.2, |g*| -> inf, alpha = 0.9"),
     "fig6": (phase.build_fig6, "phase diagrams phi = 0.1, g* = 0, alpha = 0.5, 0.9, and T0 = T"),

@@ -2,7 +2,7 @@
 with the sign of Lambda measured by the Enskog slab DSMC at eight points.
 
 Markers on the first and second Sonine boundaries, coloured by the measured sign (BNE,
-Lambda > 0: red; RBNE, Lambda < 0: blue; undecided within two standard errors or not
+Lambda > 0: blue; RBNE, Lambda < 0: red, as the shading of the second Sonine's regions; undecided within two standard errors or not
 measured: open grey). Budget "paper": the stored long runs
 (granseg/data/enskog_fig3.csv, made by ``python -m tools.enskog_fig3``); budget "fast": the
 four points where the two Sonine orders disagree in sign, re-run with few particles (errors
@@ -29,6 +29,10 @@ PHI, ALPHA = 0.1, 0.8
 BUDGETS = {
     "long": {"particles": 6000, "intruders": 6000, "equilibration": 100.0,
              "duration": 80.0, "batches": 32},
+    # the heavier points' intruder profiles relax over ~100-200/nu (their runs with the
+    # "long" budget drifted through the production): 260/nu of equilibration
+    "long_relax": {"particles": 6000, "intruders": 6000, "equilibration": 260.0,
+                   "duration": 80.0, "batches": 32},
     "fast": {"particles": 3000, "intruders": 3000, "equilibration": 60.0,
              "duration": 40.0, "batches": 16},
 }
@@ -119,3 +123,70 @@ def verdict(row: dict) -> str:
     if abs(lam) < 2.0 * err:
         return "undecided"
     return "BNE" if lam > 0 else "RBNE"
+
+
+#: Marker colours by verdict.
+_COLOURS = {"BNE": "#2166ac", "RBNE": "#c0392b", "undecided": "0.5", "not measured": "0.5"}
+#: The points of the fast budget: where the two Sonine orders disagree in sign.
+FAST_POINTS = POINTS[:4]
+
+
+def fast_points(progress=None) -> list[dict]:
+    """Run the fast budget at FAST_POINTS (one process, minutes; larger errors)."""
+    from ..dsmc import simulate
+
+    rows = []
+    for i, (w, m) in enumerate(FAST_POINTS):
+        sc = scene_for(w, m, "fast", POINTS.index((w, m)))
+        rows.append(row_of(sc, simulate(sc, progress=False)))
+        if progress:
+            progress(i + 1, len(FAST_POINTS))
+    return rows
+
+
+def build_fig3_dsmc(out: Path, budget: str = "fast", progress=None):
+    """fig3's boundaries (first Sonine with and without dgamma, second Sonine) with the DSMC
+    markers coloured by the measured sign of Lambda."""
+    from ._common import agg_figure, finish, note_missing
+    from .dsmc_points import check_budget
+    from .phase import FIGURES, PHASE_COLUMNS, diagrams, phase_rows, plot
+
+    from ._common import FigureResult
+    check_budget(budget)
+    res = FigureResult("fig3-dsmc")
+    dias, res.missing = diagrams("fig3")
+    _title, _params, curves = FIGURES["fig3"]
+    fig, (ax,) = agg_figure(width=5.4, height=4.9)
+    real = [n for n in dias if not n.startswith("reference")]
+    plot(ax, dias, curves, shade=real[-1] if real else None)
+    sets = [("stored long runs", stored_points(), "o")]
+    if budget == "fast":
+        sets.append(("fast budget", fast_points(progress), "s"))
+    if not sets[0][1]:
+        res.missing.append("DSMC long runs: granseg/data/enskog_fig3.csv absent "
+                           "(python -m tools.enskog_fig3)")
+    lines = []
+    for label, rows, mk in sets:
+        for r in rows:
+            v = verdict(r)
+            filled = v in ("BNE", "RBNE")
+            c = _COLOURS[v]
+            ax.plot(r["omega"] + (0.04 if mk == "s" else 0.0), r["M"], mk, ms=6, color=c,
+                    mfc=c if filled else "none", mew=1.2, zorder=5)
+            res.numbers[f"{label} omega={r['omega']:g} M={r['M']:g}"] = (
+                float(r["Lambda"]), float(r["Lambda_err"]), v)
+            lines.append(f"DSMC {label}: omega={r['omega']:g}, M={r['M']:g}: Lambda = "
+                         f"{r['Lambda']:+.3f} ± {r['Lambda_err']:.3f} -> {v} ({r['status']})")
+    for v in ("BNE", "RBNE", "undecided"):
+        ax.plot([], [], "o", color=_COLOURS[v], mfc=_COLOURS[v] if v != "undecided" else "none",
+                label=f"DSMC: {v}" + (" / not measured" if v == "undecided" else ""))
+    ax.set_title("fig3 with Enskog DSMC: $\\phi = 0.1$, $g^* = 0$, $\\alpha = \\alpha_0 = 0.8$",
+                 fontsize=9)
+    fig.legend(fontsize=7, loc="outside lower center", ncols=2, frameon=False)
+    note_missing(fig, res.missing)
+    res.key = "; ".join(f"({k.split('omega=')[1]}): {v[2]}" for k, v in res.numbers.items()
+                        if k.startswith("stored")) or "no stored DSMC points"
+    header = ["figure fig3-dsmc: fig3's Lambda = 0 boundaries and the sign of Lambda measured by "
+              "the Enskog slab DSMC (verdict: |Lambda| > 2 standard errors)"] + lines + [
+              "columns: " + ", ".join(PHASE_COLUMNS)]
+    return finish(res, out, fig, [], PHASE_COLUMNS, header, rows=phase_rows(dias))
