@@ -216,17 +216,6 @@ class Scene:
         return "".join(c if c.isalnum() or c in "-_.=," else "_" for c in self.name)
 
 
-def _section(raw: Mapping[str, Any], section: str, defaults: Mapping[str, Any]) -> dict[str, Any]:
-    """One section of raw with its defaults filled in (unknown keys raise)."""
-    given = raw.get(section, {}) or {}
-    if not isinstance(given, Mapping):
-        raise ValueError(f"{section} must be a table")
-    for key in given:
-        if key not in defaults:
-            raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
-    return {**defaults, **dict(given)}
-
-
 def from_dict(raw: Mapping[str, Any]) -> Scene:
     """Validate a scene dict (TOML layout) and fill in defaults."""
     if not isinstance(raw, Mapping):
@@ -237,15 +226,18 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
     for key in raw:
         if key not in TOP_LEVEL:
             raise ValueError(f"unknown key {key!r}; allowed top-level keys: {sorted(TOP_LEVEL)}")
+    # the slab's sections exist (all three, with defaults) only when the scene names one
+    sections = {**DEFAULTS, **(SLAB_DEFAULTS if any(k in raw for k in SLAB_DEFAULTS) else {}),
+                **{k: v for k, v in OPTIONAL_DEFAULTS.items() if k in raw}}
     spec: dict[str, dict[str, Any]] = {}
-    for section, defaults in DEFAULTS.items():
-        spec[section] = _section(raw, section, defaults)
-    if any(k in raw for k in SLAB_DEFAULTS):
-        for section, defaults in SLAB_DEFAULTS.items():
-            spec[section] = _section(raw, section, defaults)
-    for section, defaults in OPTIONAL_DEFAULTS.items():
-        if section in raw:
-            spec[section] = _section(raw, section, defaults)
+    for section, defaults in sections.items():
+        given = raw.get(section, {}) or {}
+        if not isinstance(given, Mapping):
+            raise ValueError(f"{section} must be a table")
+        for key in given:
+            if key not in defaults:
+                raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
+        spec[section] = {**defaults, **dict(given)}
     sweep = dict(raw.get("sweep", {}) or {})
     for k, v in sweep.items():
         if k not in SWEEPABLE:
