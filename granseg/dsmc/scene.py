@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any, Iterator, Mapping
 
 from ..parameters import M_RANGE, OMEGA_RANGE, PHI_MAX
-from . import slab_scene
+from . import enskog_scene, slab_scene
 
 #: Defaults of every section; a key absent here is unknown.
 DEFAULTS: dict[str, dict[str, Any]] = {
@@ -45,7 +45,10 @@ DEFAULTS: dict[str, dict[str, Any]] = {
 #: Optional sections of the slab geometry (granseg.dsmc.slab_scene); a scene that names
 #: [geometry] gets all three with their defaults, a homogeneous scene none of them.
 SLAB_DEFAULTS = slab_scene.DEFAULTS
-TOP_LEVEL = {"name", "description", "sweep"} | set(DEFAULTS) | set(SLAB_DEFAULTS)
+#: Optional sections that exist only when named: [enskog] (granseg.dsmc.enskog_scene).
+OPTIONAL_DEFAULTS = enskog_scene.DEFAULTS
+TOP_LEVEL = ({"name", "description", "sweep"} | set(DEFAULTS) | set(SLAB_DEFAULTS)
+             | set(OPTIONAL_DEFAULTS))
 SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
 
 #: Upper limits of the run size (see :func:`_validate_point`); the parameter window
@@ -228,7 +231,8 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
         if key not in TOP_LEVEL:
             raise ValueError(f"unknown key {key!r}; allowed top-level keys: {sorted(TOP_LEVEL)}")
     # the slab's sections exist (all three, with defaults) only when the scene names one
-    sections = {**DEFAULTS, **(SLAB_DEFAULTS if any(k in raw for k in SLAB_DEFAULTS) else {})}
+    sections = {**DEFAULTS, **(SLAB_DEFAULTS if any(k in raw for k in SLAB_DEFAULTS) else {}),
+                **{k: v for k, v in OPTIONAL_DEFAULTS.items() if k in raw}}
     spec: dict[str, dict[str, Any]] = {}
     for section, defaults in sections.items():
         given = raw.get(section, {}) or {}
@@ -259,6 +263,7 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
             trial["system"]["alpha0"] = trial["system"]["alpha"]
         if "geometry" in trial:
             slab_scene.validate(trial)
+        enskog_scene.validate(trial)
         _validate_point(trial)
     name = str(raw.get("name", "scene"))
     return Scene(name=name, spec=spec, sweep=sweep, description=str(raw.get("description", "")))
