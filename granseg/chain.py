@@ -30,7 +30,8 @@ from .parameters import PARAMETERS, Parameters, check_order, prepare
 
 @lru_cache(maxsize=None)
 def kernels(d: int) -> ModuleType:
-    """The generated kernel module for dimension d (for tests of single kernels)."""
+    """The generated kernel module for dimension d (single kernels: tests, and the Enskog
+    slab DSMC, which calls the generated closures inside its own kernel)."""
     return importlib.import_module(f"granseg._generated.kernels_d{d}")
 
 

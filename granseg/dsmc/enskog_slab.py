@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from .. import kernels as theory_kernels
+from .. import chain
 from .slab_layout import CELL, PARAMS
 
 #: Time constant (1/nu) of the moving average of the cell densities that chi is read at.
@@ -60,7 +60,7 @@ def full_solid_angle(d: int) -> float:
 def contact_values(d: int, phi: np.ndarray, omega: float) -> tuple[np.ndarray, np.ndarray]:
     """chi (7.2), chi0 (7.3) at the solid fractions phi (capped at PHI_CAP), from the
     generated closures."""
-    mod = theory_kernels.module(d)
+    mod = chain.kernels(d)
     ph = np.clip(np.asarray(phi, float), 0.0, PHI_CAP)
     chi = np.empty_like(ph)
     chi0 = np.empty_like(ph)
@@ -82,7 +82,7 @@ def contact0_consistent(d: int, phi: float, omega: float) -> float:
     if d != 3:
         raise ValueError(f"enskog.contact0 = {CONTACT_CONSISTENT!r} needs system.d = 3 "
                          "(the closures give the chemical potential (7.4) for spheres only)")
-    _c, _dc, chi0, dchi0, dmu0 = theory_kernels.module(d).closures(float(phi), float(omega))
+    _c, _dc, chi0, dchi0, dmu0 = chain.kernels(d).closures(float(phi), float(omega))
     K = 2.0 ** d * phi * ((1.0 + omega) / 2.0) ** d
     return float((dmu0 / K - chi0) / (phi * dchi0))
 

@@ -154,11 +154,10 @@ def build_fig3_dsmc(out: Path, budget: str = "fast", progress=None):
     from ._common import FigureResult
     check_budget(budget)
     res = FigureResult("fig3-dsmc")
-    dias, res.missing = diagrams("fig3")
+    dias = diagrams("fig3")
     _title, _params, curves = FIGURES["fig3"]
     fig, (ax,) = agg_figure(width=5.4, height=4.9)
-    real = [n for n in dias if not n.startswith("reference")]
-    plot(ax, dias, curves, shade=real[-1] if real else None)
+    plot(ax, dias, curves, shade=list(dias)[-1])
     sets = [("stored long runs", stored_points(), "o")]
     if budget == "fast":
         sets.append(("fast budget", fast_points(progress), "s"))
