@@ -282,6 +282,57 @@ def compare(rows: list[dict[str, Any]]) -> None:
                                  if r is not base else 0.0)
 
 
+# ---------------------------------------------------------------------------- slab
+#: The slab ladder for Lambda (phi = 0 only: the dilute slab): (gas particles = intruders,
+#: production duration in 1/nu), x4 in production cost per rung, on the geometry and
+#: equilibration of the fig2 slab runs (granseg.figures.slab_lambda).
+SLAB_RUNGS = ((1500, 25.0), (3000, 50.0), (6000, 100.0))
+
+
+def slab_scene(point: dict[str, Any], particles: int, duration: float, name: str) -> dict[str, Any] | None:
+    """The slab scene of one Lambda rung at the point, or None where the slab cannot run it
+    (phi > 0 needs the Enskog slab; g* != 0 is set by a field, not by the point)."""
+    if point["phi"] != 0.0 or point["gstar"] != 0.0 or point["d"] != 3:
+        return None
+    from .figures.slab_lambda import scene_for
+
+    a0 = point["alpha"] if point["alpha0"] is None else point["alpha0"]
+    sc = scene_for(point["omega"], point["alpha"], a0, 0.0, "fast", 500 + particles // 100)
+    sc["system"]["M"] = point["M"]
+    sc["name"] = f"cost_{name}_slab_N{particles}_t{duration:g}"
+    sc["budget"].update(particles=particles, intruders=particles, duration=duration)
+    return sc
+
+
+def slab(point: dict[str, Any], name: str, root: Path, quick: bool,
+         log: Callable[[str], None] = print) -> list[dict[str, Any]]:
+    """Run (or reuse) the slab rungs for Lambda; one row per rung (empty where no slab applies)."""
+    from .dsmc import simulate
+    from .dsmc.scene import load_scene
+
+    rungs = SLAB_RUNGS[:1] if quick else SLAB_RUNGS
+    if slab_scene(point, *rungs[0], name) is None:
+        log("  slab DSMC: not run (the slab measures Lambda at phi = 0, g* = 0, d = 3 only)")
+        return []
+    root.mkdir(parents=True, exist_ok=True)
+    ledger = Ledger(root)
+    rows = []
+    for particles, duration in rungs:
+        sc = load_scene(slab_scene(point, particles, duration, name))
+        sd, key = sc.to_dict(), f"slab_N{particles}_t{duration:g}"
+        entry = ledger.get(key, sd)
+        if entry is None:
+            simulate(sc, progress=False, max_blocks=1)  # JIT outside the timed run
+            res = simulate(sc, out=root, resume=False, progress=False)
+            entry = {"scene": sd, "seconds": res.wall_time, "result": res.summary()}
+            ledger.put(key, entry)
+            log(f"  ran {key}: {res.wall_time:.1f} s")
+        r = entry["result"]
+        rows.append(dict(particles=particles, duration=duration, seconds=entry["seconds"],
+                         Lambda=r["Lambda"], Lambda_err=r["Lambda_err"], status=r["Lambda_status"]))
+    return rows
+
+
 # ---------------------------------------------------------------------------- report
 
 def report(point: dict[str, Any], name: str, out: Path, quick: bool,
@@ -299,23 +350,26 @@ def report(point: dict[str, Any], name: str, out: Path, quick: bool,
     best = max((r for r in rows if r["role"] == "stat"), key=lambda r: r["particles"] * r["segments"])
     for t in th:
         t["dsmc_dev_D0_star"] = (t["D0_star"] - best["D0_star"]) / best["D0_star"]
-    table = pareto(th, rows, best)
+    slab_rows = slab(point, name, out / "runs" / name, quick, log=log)
+    table = pareto(th, rows, best, slab_rows)
     csv_path = out / f"cost_{name}.csv"
     _write_csv(csv_path, table)
     png_path = out / f"cost_{name}.png"
     chart(table, png_path, name, point)
     log(format_table(table))
     log(f"{csv_path}\n{png_path}")
-    return {"point": point, "theory": th, "dsmc": rows, "table": table,
+    return {"point": point, "theory": th, "dsmc": rows, "slab": slab_rows, "table": table,
             "csv": str(csv_path), "png": str(png_path)}
 
 
-def pareto(th: list[dict[str, Any]], rows: list[dict[str, Any]], best: dict[str, Any]) -> list[dict[str, Any]]:
+def pareto(th: list[dict[str, Any]], rows: list[dict[str, Any]], best: dict[str, Any],
+           slab_rows: list[dict[str, Any]] = ()) -> list[dict[str, Any]]:
     """The Pareto table: (method, quantity, seconds, relative error, what the error is).
 
     Theory: error of D0* against the longest DSMC run (its bias, with the DSMC error as the
     floor of what can be resolved) and of Lambda against the highest order. DSMC: the
-    statistical error; bias rungs: |deviation| from the reference rung.
+    statistical error; bias rungs: |deviation| from the reference rung. Slab DSMC: the
+    statistical error of Lambda (relative to |Lambda|) and its deviation from the longest rung.
     """
     out = []
     for t in th:
@@ -343,6 +397,14 @@ def pareto(th: list[dict[str, Any]], rows: list[dict[str, Any]], best: dict[str,
                                 rel_error=abs(r[f"dev_{q}"]) / abs(r[q]),
                                 error_kind=f"{what} {r[f'dev_{q}'] / abs(r[q]):+.1e} "
                                            f"+- {r[f'dev_{q}_err'] / abs(r[q]):.1e}"))
+    if slab_rows:
+        top = max(slab_rows, key=lambda r: r["particles"] * r["duration"])
+        for r in slab_rows:
+            out.append(dict(method=f"slab DSMC N={r['particles']} t={r['duration']:g}",
+                            quantity="Lambda", seconds=r["seconds"], value=r["Lambda"],
+                            rel_error=r["Lambda_err"] / abs(r["Lambda"]),
+                            error_kind=f"stat. (dev. from longest {r['Lambda'] - top['Lambda']:+.1e}; "
+                                       f"{r['status']})"))
     return out
 
 

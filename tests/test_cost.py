@@ -83,3 +83,17 @@ def test_bad_input_one_line_exit_2(argv, capsys):
     assert cli.main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("granseg: error:")
+
+
+def test_slab_ladder_only_where_the_slab_applies():
+    """The Lambda ladder runs the dilute slab at the point's own state (phi = 0, g* = 0,
+    d = 3) and is refused elsewhere; its rungs rise x4 in production cost."""
+    from granseg.dsmc.scene import load_scene
+
+    _, peak = cost.resolve_point("fig2-peak")
+    sc = load_scene(cost.slab_scene(peak, *cost.SLAB_RUNGS[0], "t"))
+    sy = sc.system()
+    assert (sy["M"], sy["omega"], sy["phi"], sy["alpha0"]) == (peak["M"], peak["omega"], 0.0, 0.7)
+    assert cost.slab_scene(cost.resolve_point("sonine-gap")[1], 1500, 25.0, "t") is None
+    work = [n * t for n, t in cost.SLAB_RUNGS]
+    assert all(b == 4 * a for a, b in zip(work, work[1:]))
