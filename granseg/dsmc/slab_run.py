@@ -16,7 +16,7 @@ import csv
 import io
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +31,7 @@ from .scene import Scene
 from .setup import GMAX_SIGMAS, T_TARGET, solid_angle_factor
 from .slab_kernels import SlabSpec, load
 from .slab_layout import CELL, COUNTS, PARAMS, PROFILE, TALLY
+from .statistics import json_summary
 
 #: Sonine orders of the theory printed beside the measured Lambda.
 THEORY_ORDERS = (1, 2)
@@ -282,8 +283,8 @@ class SlabResult:
     profiles: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
 
     def summary(self) -> dict[str, Any]:
-        out = {k: v for k, v in asdict(self).items() if k != "profiles"}
-        return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in out.items()}
+        """Everything but the profiles, JSON-ready."""
+        return json_summary(self, "profiles")
 
 
 def _profiles_csv(files: RunFiles) -> Path:

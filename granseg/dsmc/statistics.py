@@ -67,8 +67,14 @@ class Result:
 
     def summary(self) -> dict[str, Any]:
         """Everything but the time series, JSON-ready."""
-        out = {k: v for k, v in asdict(self).items() if k != "timeseries"}
-        return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in out.items()}
+        return json_summary(self, "timeseries")
+
+
+def json_summary(result: Any, bulky: str) -> dict[str, Any]:
+    """The fields of a result dataclass but the bulky one, NaN as None (JSON has no NaN);
+    shared by the homogeneous Result and the slab's SlabResult."""
+    out = {k: v for k, v in asdict(result).items() if k != bulky}
+    return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in out.items()}
 
 
 def temperature_and_a2(m2: float, m4: float, m: float, d: int) -> tuple[float, float]:
