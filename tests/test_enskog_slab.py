@@ -23,7 +23,8 @@ import numpy as np
 import pytest
 
 from granseg.dsmc import load_scene, simulate
-from granseg.dsmc.enskog_slab import contact0_consistent, contact_values, reduced_diameter
+from granseg.dsmc.enskog_slab import (contact0_consistent, contact_values, enskog_conductivity,
+                                      reduced_diameter)
 from granseg.dsmc.slab_kernels import render
 from granseg.dsmc.slab_run import spec_for
 from granseg.reference_state import reference_state
@@ -121,19 +122,29 @@ def eos_profile(z, n_meas, phi, T, g):
     return profile(h0)
 
 
-@pytest.mark.parametrize("phi,g,length,duration,span", [(0.2, 0.3, 20.0, 15.0, (0.165, 0.22))])
-def test_hydrostatic_balance_follows_the_enskog_equation_of_state(phi, g, length, duration,
+#: (phi at n_ref, g, L/lambda_ref, dt, equilibration, production, the local phi range the bulk
+#: must span): together the two slabs cover the bulk phi = 0.05 ... 0.40.
+HYDROSTATIC = [(0.1, 0.3, 20.0, 0.01, 4.0, 15.0, (0.06, 0.14)),
+               (0.3, 0.6, 40.0, 0.003, 6.0, 12.0, (0.19, 0.39))]
+
+
+@pytest.mark.parametrize("phi,g,length,dt,equilibration,duration,span", HYDROSTATIC)
+def test_hydrostatic_balance_follows_the_enskog_equation_of_state(phi, g, length, dt,
+                                                                  equilibration, duration,
                                                                   span):
     """(2) Elastic gas between walls at T = 1/2 under gravity: over the bulk (2 sigma from the
     walls, where the wall's contact layer sits) the density, averaged in 8 bins, follows the
     profile integrated from the Enskog p(n) within 3.5 errors per bin; the ideal-gas profile
     (no collisional transfer of momentum) misses by many errors. Also the total dp_zz/dz
-    (kinetic + collisional, measured) balances -n g in the bulk to 5 %."""
+    (kinetic + collisional, measured) balances -n g in the bulk within 3.5 errors (< 3 %). Two slabs, the bulk
+    phi spanning 0.05-0.15 and 0.17-0.40 (dt: ~0.07 collisions per particle and step at the
+    densest bulk cell)."""
     L = length
     r = simulate(slab("hydro", {"phi": phi, "alpha": 1.0},
                       {"kind": "slab", "length": L, "cells": int(3 * L), "bulk_margin": 1.0},
-                      {"particles": int(200 * L), "intruders": 0, "equilibration": 4.0,
-                       "duration": duration, "seed": 5, "dt": 0.005, "sample_every": 0.1},
+                      {"particles": int(200 * L), "intruders": 0,
+                       "equilibration": equilibration, "duration": duration, "seed": 5,
+                       "dt": dt, "sample_every": 0.1},
                       effects={"thermostat": False}, walls={"T_bottom": 0.5, "T_top": 0.5},
                       field={"g": g}, observe=False), progress=False)
     pr = r.profiles
@@ -161,29 +172,99 @@ def test_hydrostatic_balance_follows_the_enskog_equation_of_state(phi, g, length
     drop = ptot[sel][0] - ptot[sel][-1]
     ncells = pr["n"][(z > zp[sel][0]) & (z < zp[sel][-1])]
     dz = z[1] - z[0]
-    assert drop == pytest.approx(g * ncells.sum() * dz, rel=0.03)
+    weight = g * ncells.sum() * dz
+    # error of the drop: the two end planes' kinetic (cells on both sides) and collisional
+    # parts; the weight's own error (the bulk's particle count) is far smaller
+    i0, i1 = np.flatnonzero(sel)[[0, -1]]
+    pke = 0.5 * np.hypot(pr["pzz_err"][:-1], pr["pzz_err"][1:])
+    perr = np.hypot(pke, pr["pzz_coll_err"][1:-1])
+    drop_err = float(np.hypot(perr[i0], perr[i1]))
+    assert drop_err < 0.03 * weight
+    assert abs(drop - weight) < 3.5 * drop_err, (drop, weight, drop_err)
 
 
-def test_wall_heat_equals_plane_crossings_with_collisional_transfer():
-    """Elastic dense Fourier flow (phi = 0.1): the energy the bottom wall gives, the energy the
-    top wall takes and the energy crossing the bulk planes (kinetic + collisional) per unit
-    area and time agree to within the bound on the change of the energy content,
-    4 sqrt(N d/2) T_bottom / (A t); the kinetic flux alone (the cell-sampled q_snapshot)
-    falls short of it by > 3.5 errors (~27 %): the collisional transfer is needed for the
-    balance."""
-    N, L, tprod = 4000, 20.0, 30.0
-    r = simulate(slab("fourier", {"phi": 0.1, "alpha": 1.0},
-                      {"kind": "slab", "length": L, "cells": 60},
-                      {"particles": N, "intruders": 0, "equilibration": 8.0,
-                       "duration": tprod, "seed": 31, "dt": 0.02},
-                      effects={"thermostat": False}, walls={"T_bottom": 1.0, "T_top": 0.25},
-                      observe=False), progress=False)
+def chapman_cowling_conductivity(phi):
+    """kappa/sqrt(T) of the elastic Enskog gas, Chapman & Cowling 16.52 (their lambda0
+    includes the dilute higher-Sonine factor 1.025 -> 1.0252):
+    kappa = 1.0252 (75/64) pi^(-1/2) [1 + 6/5 y + 0.7575 y^2]/chi, y = 4 phi chi."""
+    chi = contact_values(3, np.asarray(phi, float), 1.0)[0]
+    y = 4.0 * np.asarray(phi, float) * chi
+    return 1.0252 * 75.0 / (64.0 * math.sqrt(math.pi)) * (1 + 1.2 * y + 0.7575 * y ** 2) / chi
+
+
+def test_enskog_conductivity_is_chapman_cowlings():
+    """The conductivity the slab compares with (kinetic and f^(1)-collisional parts with the
+    dilute higher-Sonine factor, the Maxwellian collisional part without) is Chapman &
+    Cowling's form, whose 0.7575 = 9/25 + 32/(25 pi 1.0252); the dilute limit is the
+    Chapman-Enskog 0.678 of the dilute slab."""
+    phi = np.array([1e-9, 0.05, 0.1, 0.2, 0.3, 0.4])
+    assert np.allclose(enskog_conductivity(phi), chapman_cowling_conductivity(phi), rtol=1e-4)
+    assert enskog_conductivity(np.array([0.0]))[0] == pytest.approx(0.6778, abs=1e-4)
+
+
+#: (phi, gas particles, dt, the alternative conductivity the measurement must exclude):
+#: "kinetic" = (1 + 3/5 y)/chi x dilute (no collisional transfer), "f1" = everything but
+#: the Maxwellian's collisional transfer 32/(25 pi) y^2/chi (19 % at phi = 0.2).
+FOURIER = [(0.1, 8000, 0.02, "kinetic"), (0.2, 6000, 0.015, "f1")]
+
+
+def fourier(phi, N, dt, tprod, seed=31):
+    return simulate(slab("fourier", {"phi": phi, "alpha": 1.0},
+                         {"kind": "slab", "length": 20.0, "cells": 60, "bulk_margin": 3.0},
+                         {"particles": N, "intruders": 0, "equilibration": 8.0,
+                          "duration": tprod, "seed": seed, "dt": dt},
+                         effects={"thermostat": False}, walls={"T_bottom": 1.0, "T_top": 0.25},
+                         observe=False), progress=False)
+
+
+def alternative(kind, phi):
+    chi = contact_values(3, np.array([phi]), 1.0)[0][0]
+    y = 4.0 * phi * chi
+    k0 = 75.0 / (64.0 * math.sqrt(math.pi))
+    alt = (1.0252 * k0 * (1 + 0.6 * y) / chi if kind == "kinetic"
+           else 1.0252 * k0 * (1 + 0.6 * y) ** 2 / chi)
+    return alt / enskog_conductivity(np.array([phi]))[0]
+
+
+@pytest.mark.parametrize("phi,N,dt,excluded", FOURIER)
+def test_fourier_flow_conductivity_and_wall_heat(phi, N, dt, excluded):
+    """(3) Elastic dense Fourier flow (walls 1/0.25, lambda |d ln T/dz| <= 0.08): the
+    conductivity measured from the heat flux over the bulk temperature profile, at the local
+    phi(z) and chi(z) (SlabResult.kappa_enskog_ratio), is the Enskog value
+    (enskog_conductivity) within 3.5 errors (errors < 5 %), and the alternative without
+    (part of) the collisional transfer is excluded by > 3.5 errors. Energy bookkeeping: the
+    energy the bottom wall gives, the energy the top wall takes and the energy crossing the
+    bulk planes (kinetic + collisional) per unit area and time agree to within the bound on
+    the change of the energy content, 4 sqrt(N d/2) T_bottom / (A t); the kinetic flux alone
+    (the cell-sampled q_snapshot) falls short by > 3.5 errors (~27 % at phi = 0.1): the
+    collisional transfer is needed for the balance."""
+    L, tprod = 20.0, 40.0
+    r = fourier(phi, N, dt, tprod)
     area = N / (L / (math.sqrt(2) * math.pi))
     bound = 4 * math.sqrt(N * 1.5) * 1.0 / (area * tprod)
     assert r.q_planes > 5 * bound
     assert abs(r.q_wall_bottom - r.q_planes) < bound
     assert abs(r.q_wall_top - r.q_planes) < bound
     assert r.q_planes - r.q_snapshot > 3.5 * r.q_snapshot_err
+    assert r.lambda_grad_max < 0.08
+    ratio, err = r.kappa_enskog_ratio, r.kappa_enskog_ratio_err
+    assert err < 0.05
+    assert abs(ratio - 1.0) < 3.5 * err, (ratio, err)
+    assert abs(ratio / alternative(excluded, r.phi_bulk) - 1.0) > 3.5 * err
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("phi,N,dt", [(0.1, 20000, 0.02), (0.2, 20000, 0.015)])
+def test_fourier_flow_conductivity_long(phi, N, dt):
+    """(3), long (~5 CPU-min): 200/nu, errors ~1 %: the Enskog conductivity within 3.5
+    errors, and at phi = 0.2 the alternative without the Maxwellian's collisional transfer
+    excluded."""
+    r = fourier(phi, N, dt, 200.0, seed=41)
+    ratio, err = r.kappa_enskog_ratio, r.kappa_enskog_ratio_err
+    assert err < 0.015
+    assert abs(ratio - 1.0) < 3.5 * err, (ratio, err)
+    if phi >= 0.2:
+        assert abs(ratio / alternative("f1", r.phi_bulk) - 1.0) > 3.5 * err
 
 
 NULL_SLAB = {"kind": "slab", "length": 20.0, "cells": 80, "bulk_margin": 3.0}

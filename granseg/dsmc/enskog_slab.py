@@ -40,6 +40,11 @@ CHI_WINDOW = 5.0
 PHI_CAP = 0.6
 #: Allowed values of enskog.contact0 besides a number in [0, 1].
 CONTACT_CONSISTENT = "consistent"
+#: Dilute hard-sphere conductivity, first Sonine, (75/64) sqrt(1/pi) (units k/sigma^2
+#: sqrt(kT/m)), and the ratio of the converged to the first Sonine value (Chapman & Cowling
+#: 10.21: 1.025; 1.02513 converged): docs/DSMC.md, "Enskog slab", check 3.
+KAPPA0_FIRST = 75.0 / (64.0 * math.sqrt(math.pi))
+KAPPA_SONINE = 1.0252
 
 
 def wants_enskog(scene: Any) -> bool:
@@ -85,6 +90,43 @@ def contact0_consistent(d: int, phi: float, omega: float) -> float:
     _c, _dc, chi0, dchi0, dmu0 = chain.kernels(d).closures(float(phi), float(omega))
     K = 2.0 ** d * phi * ((1.0 + omega) / 2.0) ** d
     return float((dmu0 / K - chi0) / (phi * dchi0))
+
+
+def enskog_conductivity(phi: np.ndarray) -> np.ndarray:
+    """Elastic Enskog thermal conductivity of hard spheres, kappa/sqrt(T) in the slab's units
+    (k/sigma^2 sqrt(k/m)), at the solid fractions phi (chi (7.2) of the generated closures):
+
+        kappa = kappa0 [K (1 + 3/5 y)^2 + 32/(25 pi) y^2] / chi,   y = b rho chi = 4 phi chi,
+
+    kappa0 = KAPPA0_FIRST the dilute first Sonine value, K = KAPPA_SONINE. (1 + 3/5 y)/chi is
+    the kinetic part (the Enskog source of f^(1) is the Boltzmann one times 1 + 3/5 y, its
+    collision operator chi times the Boltzmann one), the second 3/5 y (1 + 3/5 y)/chi the
+    collisional transfer carried by f^(1); both depend on f^(1) only through its first Sonine
+    coefficient, so both take the dilute higher-Sonine factor K exactly. The last term is the
+    collisional transfer carried by the local Maxwellian, free of any Sonine truncation.
+    This is Chapman & Cowling 16.52, kappa = K kappa0 [1 + 6/5 y + 0.7575 y^2]/chi
+    (0.7575 = 9/25 + 32/(25 pi K)). d = 3."""
+    ph = np.asarray(phi, float)
+    chi, _ = contact_values(3, ph, 1.0)
+    y = 4.0 * ph * chi
+    return KAPPA0_FIRST * (KAPPA_SONINE * (1.0 + 0.6 * y) ** 2
+                           + 32.0 / (25.0 * math.pi) * y ** 2) / chi
+
+
+def conductivity_ratio(phi_ref: float, pr: dict[str, np.ndarray], bulk: np.ndarray,
+                       planes: np.ndarray, dz: float) -> float:
+    """Measured over Enskog conductivity in a steady elastic Fourier flow (check 3).
+
+    The flux q (the mean over the bulk planes of the energy crossing them, collisional
+    transfer included) is uniform, so integrating -q = r kappa_E(phi(z)) sqrt(T) dT/dz over
+    the bulk cells gives r = -q (z_last - z_first) / sum_i kappa_E(phi_{i+1/2})
+    (2/3) (T_{i+1}^(3/2) - T_i^(3/2)), phi_{i+1/2} at the mean density of the two cells
+    (phi_ref n/n_ref): the local phi and chi enter, not the slab's mean."""
+    idx = np.flatnonzero(bulk)
+    n, T = pr["n"][idx], pr["T"][idx]
+    kap = enskog_conductivity(phi_ref * 0.5 * (n[1:] + n[:-1]))
+    drive = float(np.sum(kap * (2.0 / 3.0) * np.diff(T ** 1.5)))
+    return float(-pr["q_planes"][planes].mean() * (idx[-1] - idx[0]) * dz / drive)
 
 
 def configure(p: np.ndarray, scene: Any, vcell: float) -> None:

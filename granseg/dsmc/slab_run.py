@@ -273,6 +273,10 @@ class SlabResult:
     q_snapshot_err: float = math.nan
     kappa: float = math.nan  # elastic: -q/(sqrt(T) dT/dz) fitted in the bulk
     kappa_err: float = math.nan
+    # elastic, spatial Enskog collisions (d = 3): kappa over the Enskog value at the local
+    # phi(z) (granseg.dsmc.enskog_slab.conductivity_ratio)
+    kappa_enskog_ratio: float = math.nan
+    kappa_enskog_ratio_err: float = math.nan
     nu_coll_gas: float = math.nan  # collisions per particle, units of the local nu
     nu_coll_intruder: float = math.nan
     collisions: int = 0
@@ -508,6 +512,12 @@ def statistics(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> 
         if not spec.thermostat:
             res.kappa = kappa(pooled)
             res.kappa_err = _blocked_error(kappa, P, Tl, An, su)
+            if spec.enskog and su.d == 3:
+                def kratio(pr) -> float:
+                    return enskog_slab.conductivity_ratio(su.phi, pr, bulk, pb, su.dz)
+
+                res.kappa_enskog_ratio = kratio(pooled)
+                res.kappa_enskog_ratio_err = _blocked_error(kratio, P, Tl, An, su)
     def tmean(pr) -> float:
         w = pr["n"][bulk]
         return float(np.sum(w * pr["T"][bulk]) / np.sum(w))
