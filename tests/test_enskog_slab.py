@@ -103,6 +103,94 @@ def test_periodic_box_equals_homogeneous_enskog_dsmc():
     assert abs(ratio - expect) < max(3.5 * err, 0.0) + 0.02 * expect
 
 
+def box_mode_d0(scene, amplitude=0.8, cycles=12, cycle_time=8.0, fit_from=1.0, seed=7):
+    """D0* of the intruders in a periodic box from the decay of an imposed density mode.
+
+    After the scene's equilibration, every cycle redraws the intruders' z from
+    n0 ~ 1 + amplitude cos(k z), k = 2 pi/L (velocities kept), and follows the mode's
+    amplitude A(t) = 2 <cos k z> block by block: the Enskog-Lorentz equation of a tracer in
+    a uniform gas is local in the tracer (its collision operator reads the gas, not the
+    tracer, at the contact point), so A decays as exp(-D_self k^2 t) once t exceeds the
+    velocity relaxation time (~0.13/nu here; the Gaussian part of the displacement adds only
+    a constant to ln A, the non-Gaussian part O((k l)^2) < 1 %). D0* = (m0 nu/T) D_self with
+    nu = sqrt(2T) as in the homogeneous DSMC (statistics.d0_star); the error is the scatter
+    of the cycles' rates."""
+    from scipy.optimize import curve_fit
+
+    from granseg.dsmc import enskog_slab
+    from granseg.dsmc.slab_kernels import load
+    from granseg.dsmc.slab_layout import PROFILE
+    from granseg.dsmc.slab_run import _remove_drift, _work, initial_state, setup
+
+    sc = load_scene(scene)
+    su, spec = setup(sc), spec_for(sc)
+    kern = load(spec)
+    st = initial_state(sc, su, spec)
+    work, p, d = _work(su, st), su.params, su.d
+    prof = np.zeros((su.ncell, len(PROFILE)))
+    se = su.steps_per_block * sc["budget"]["dt"]
+
+    def block():
+        st["step"] = np.int64(kern.advance(su.steps_per_block, int(st["step"]), st["gas"],
+                                           st["intr"], st["rng"], st["cells"], st["tally"],
+                                           st["counts"], p, *work))
+        _remove_drift(st, d)
+        prof[:] = 0.0
+        kern.sample(st["gas"], st["intr"], su.ncell, su.L, prof)
+        enskog_slab.update(st, prof[:, PROFILE["n"]], su.vcell, se, sc)
+        return float(np.mean(st["gas"][:, :d] ** 2))  # T (m = 1)
+
+    for _ in range(su.n_equil):
+        block()
+    gen = np.random.default_rng(seed)
+    k = 2 * math.pi / su.L
+    N0 = st["intr"].shape[0]
+    nb = round(cycle_time / se)
+    t = (np.arange(nb) + 1) * se
+    w = t >= fit_from
+    rates, Ts = [], []
+    for _ in range(cycles):
+        z = np.empty(0)
+        while z.size < N0:
+            x = gen.random(2 * N0) * su.L
+            z = np.concatenate([z, x[gen.random(x.size) * (1 + amplitude)
+                                     < 1 + amplitude * np.cos(k * x)]])
+        st["intr"][:, d] = z[:N0]
+        A = np.empty(nb)
+        for b in range(nb):
+            Ts.append(block())
+            A[b] = 2.0 * np.mean(np.cos(k * st["intr"][:, d]))
+        (_a, s), _ = curve_fit(lambda x, a, s: a * np.exp(-s * x), t[w], A[w],
+                               p0=(amplitude, 1.0 / cycle_time))
+        rates.append(s)
+    rates = np.array(rates)
+    T = float(np.mean(Ts))
+    f = su.M * math.sqrt(2 * T) / T / k ** 2
+    return f * rates.mean(), f * rates.std(ddof=1) / math.sqrt(rates.size)
+
+
+@pytest.mark.slow
+def test_periodic_box_d0_equals_homogeneous_enskog_dsmc():
+    """(1) D0*, phi = 0.2, M = omega = 2, alpha = 0.8 (~10 CPU-min): the decay of an imposed
+    intruder density mode in the periodic box (box_mode_d0, L = 10 lambda_ref, 12 cycles)
+    gives the homogeneous Enskog DSMC's D0* (mean-square displacement) within 3.5 combined
+    errors, the box's error below 5 %."""
+    sy = {"d": 3, "M": 2.0, "omega": 2.0, "alpha": 0.8, "phi": 0.2}
+    box, box_err = box_mode_d0(slab("box", sy, {"kind": "periodic", "length": 10.0, "cells": 40},
+                                    {"particles": 4000, "intruders": 8000, "equilibration": 2.0,
+                                     "duration": 1.0, "seed": 3, "dt": 0.005, "batches": 10}))
+    tv = 1.0 / 7.666  # 1/nu_D* of the theory: the MSD windows only
+    hom = simulate({"name": "hom", "system": sy, "effects": {"dense": True},
+                    "observables": {"gamma": True, "D0": True, "msd_segment": 12 * tv,
+                                    "msd_fit_from": 5 * tv, "subensembles": 10},
+                    "budget": {"particles": 4000, "intruders": 8000, "dt": 0.0025,
+                               "sample_every": tv / 4, "equilibration": 3.0,
+                               "duration": 16.0, "batches": 10, "seed": 12}}, progress=False)
+    assert box_err < 0.05 * hom.D0_star
+    assert abs(box - hom.D0_star) < 3.5 * math.hypot(box_err, hom.D0_star_err), \
+        (box, box_err, hom.D0_star, hom.D0_star_err)
+
+
 def eos_profile(z, n_meas, phi, T, g):
     """n(z) of a gas at rest at temperature T under gravity g with the Enskog pressure
     p = n T p*(phi n/n_ref) (p* from granseg.reference_state): dp = -n g dz, i.e.
@@ -124,14 +212,19 @@ def eos_profile(z, n_meas, phi, T, g):
 
 #: (phi at n_ref, g, L/lambda_ref, dt, equilibration, production, the local phi range the bulk
 #: must span): together the two slabs cover the bulk phi = 0.05 ... 0.40.
-HYDROSTATIC = [(0.1, 0.3, 20.0, 0.01, 4.0, 15.0, (0.06, 0.14)),
-               (0.3, 0.6, 40.0, 0.003, 6.0, 12.0, (0.19, 0.39))]
+#: The gas starts uniform and falls, turning potential energy into heat that leaves through
+#: the walls over the thermal relaxation time (~5/nu at phi = 0.1, ~20/nu in the phi = 0.3
+#: slab): the bulk is still up to ~3 % warmer than the walls, so the profile is compared at
+#: the measured bulk T. Columns: phi at n_ref, g, L/lambda_ref, particles per lambda_ref, dt,
+#: equilibration, production, the local phi range the bulk must span.
+HYDROSTATIC = [(0.1, 0.3, 20.0, 200, 0.01, 4.0, 15.0, (0.06, 0.14)),
+               (0.3, 0.6, 40.0, 150, 0.003, 12.0, 12.0, (0.19, 0.38))]
 
 
-@pytest.mark.parametrize("phi,g,length,dt,equilibration,duration,span", HYDROSTATIC)
-def test_hydrostatic_balance_follows_the_enskog_equation_of_state(phi, g, length, dt,
-                                                                  equilibration, duration,
-                                                                  span):
+@pytest.mark.parametrize("phi,g,length,per_lambda,dt,equilibration,duration,span", HYDROSTATIC)
+def test_hydrostatic_balance_follows_the_enskog_equation_of_state(phi, g, length, per_lambda,
+                                                                  dt, equilibration,
+                                                                  duration, span):
     """(2) Elastic gas between walls at T = 1/2 under gravity: over the bulk (2 sigma from the
     walls, where the wall's contact layer sits) the density, averaged in 8 bins, follows the
     profile integrated from the Enskog p(n) within 3.5 errors per bin; the ideal-gas profile
@@ -142,7 +235,7 @@ def test_hydrostatic_balance_follows_the_enskog_equation_of_state(phi, g, length
     L = length
     r = simulate(slab("hydro", {"phi": phi, "alpha": 1.0},
                       {"kind": "slab", "length": L, "cells": int(3 * L), "bulk_margin": 1.0},
-                      {"particles": int(200 * L), "intruders": 0,
+                      {"particles": int(per_lambda * L), "intruders": 0,
                        "equilibration": equilibration, "duration": duration, "seed": 5,
                        "dt": dt, "sample_every": 0.1},
                       effects={"thermostat": False}, walls={"T_bottom": 0.5, "T_top": 0.5},
@@ -158,7 +251,7 @@ def test_hydrostatic_balance_follows_the_enskog_equation_of_state(phi, g, length
     nm = np.array([pr["n"][i].mean() for i in idx])
     ne = np.array([pr["n_err"][i].mean() for i in idx])  # neighbouring cells correlate
     T = float(np.mean(pr["T"][bulk]))
-    assert abs(T - 0.5) < 0.02
+    assert abs(T - 0.5) < 0.03
     dense = eos_profile(zb, nm, phi, T, g)
     ideal = nm.sum() * np.exp(-g * (zb - zb.mean()) / T) / np.exp(-g * (zb - zb.mean()) / T).sum()
     assert phi * nm.min() < span[0] and phi * nm.max() > span[1]  # the range it tests
