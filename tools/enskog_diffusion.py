@@ -1,0 +1,172 @@
+"""D* and D^T* measured in the Enskog slab at phi = 0.1 and 0.2: Lambda at g = 0 and two
+gravity strengths, D0* from the homogeneous Enskog DSMC, beside the Sonine orders 1, 2, N.
+
+    python -m tools.enskog_diffusion [--data DIR] [--runs DIR] [--workers K] [--phis 0.1,0.2]
+
+d = 3, sigma0/sigma = 2, m0/m = 1, alpha = alpha0 = 0.8 (the fig3 point whose Lambda the slab
+resolves best: -0.62 +- 0.03, light enough to relax within the fig3 budget). (4):
+Lambda = [beta D^T* - (p* + g*)(D0* + D*)]/(beta D0*) is linear in g* with slope
+s = -(D0* + D*)/(beta D0*) and intercept Lambda_0 = D^T*/D0* + p* s, so
+D* = -D0* (1 + beta s), D^T* = D0* (Lambda_0 - p* s), p* and beta = d(phi p*)/dphi at the
+runs' mean bulk phi. s and Lambda_0: weighted least-squares line through the three
+(g*, Lambda) (errors of g*, ~1 %, neglected). Slab scenes are the fig3 ones
+(granseg.figures.enskog_fig3.scene_for, walls 0.65/0.4) shortened to L = 20 lambda_ref in 80
+cells with 4000 + 4000 particles, so that the intruder profile relaxes (its slowest mode over
+L^2/(pi^2 D), 41/nu at phi = 0.1 and 59/nu at phi = 0.2; in the fig3 slab, L = 30, 92/nu and
+132/nu), under the gravity g (g* = g/dT/dz ~ 0, -0.2, -0.4), dt = 0.02/nu (phi = 0.1) and
+0.015/nu (phi = 0.2, chi 1.35x larger), 240/nu and 360/nu equilibration, 80/nu production. Every run is resumable under
+--runs; granseg/data/enskog_diffusion.{csv,json} (rows, slab points, every scene and seed) is
+rewritten after each phi.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+
+from granseg.figures.enskog_fig3 import scene_for  # noqa: E402
+
+OMEGA, M, ALPHA = 2.0, 1.0, 0.8
+GRAVITY = (0.0, 0.01, 0.02)
+DT = {0.1: 0.02, 0.2: 0.015}
+#: Equilibration (1/nu; intruders restart half-way): the intruder profile's slowest mode
+#: relaxes over L^2/(pi^2 D) = 41/nu (phi = 0.1) and 59/nu (phi = 0.2) in this slab (D from
+#: D0* = (m0 nu/T) D_self); half the equilibration is ~3 of those.
+EQUILIBRATION = {0.1: 240.0, 0.2: 360.0}
+ORDERS = (1, 2, 4)
+
+
+def slab_scene(phi: float, g: float, index: int) -> dict:
+    """The fig3 slab at solid fraction phi under gravity g (intruders restart from the mean
+    of Lambda[1], Lambda[2] at the g* this g is expected to give)."""
+    import granseg
+    sc = scene_for(OMEGA, M, "long", 0)
+    gstar_guess = -g / 0.052  # dT/dz ~ -0.052 in the bulk of this slab
+    guess = np.mean([float(granseg.thermal_diffusion_factor(
+        d=3, M=M, omega=OMEGA, phi=phi, alpha=ALPHA, gstar=gstar_guess, order=o))
+        for o in (1, 2)])
+    sc["name"] = f"enskog_diffusion_phi{phi:g}_g{g:g}"
+    sc["description"] = ("d=3, sigma0/sigma=2, m0/m=1, alpha=alpha0=0.8: Lambda(g*) in an "
+                         "Enskog slab with local energy balance, for D*, D^T*")
+    sc["system"]["phi"] = phi
+    sc["field"]["g"] = g
+    sc["geometry"].update({"length": 20.0, "cells": 80})
+    sc["geometry"]["intruder_start_lambda"] = round(float(guess), 4)
+    sc["budget"].update({"dt": DT[phi], "equilibration": EQUILIBRATION[phi],
+                         "particles": 4000, "intruders": 4000, "seed": 9300 + index})
+    return sc
+
+
+def d0_scene(phi: float, index: int) -> dict:
+    """Homogeneous heated Enskog gas at the slab point; MSD windows in units of the
+    intruder's velocity relaxation time 1/(nu nu_D*) (nu_D* of the theory, for the windows)."""
+    import granseg
+    tv = 1.0 / float(granseg.coefficients(d=3, M=M, omega=OMEGA, phi=phi, alpha=ALPHA).nu_D_star)
+    return {"name": f"enskog_diffusion_D0_phi{phi:g}",
+            "system": {"d": 3, "M": M, "omega": OMEGA, "phi": phi, "alpha": ALPHA},
+            "effects": {"thermostat": True, "dense": True},
+            "observables": {"gamma": True, "D0": True, "msd_segment": 12 * tv,
+                            "msd_fit_from": 5 * tv, "subensembles": 10},
+            "budget": {"particles": 20000, "intruders": 20000, "dt": DT[phi] / 4,
+                       "sample_every": tv / 4, "equilibration": 10.0,
+                       "duration": 120 * tv, "seed": 9400 + index, "batches": 10}}
+
+
+def _run(args: tuple) -> dict:
+    from tools.dsmc_paper_points import run_or_reuse
+    sc, runs = args
+    r = run_or_reuse(sc, Path(runs), resume=True, collect=False)
+    return {k: getattr(r, k) for k in vars(r) if k != "profiles"} \
+        if not hasattr(r, "summary") else r.summary()
+
+
+def fit(phi: float, points: list[dict], hom: dict) -> dict:
+    """The row of one phi: line through (g*, Lambda), D0* of the homogeneous run, D*, D^T*
+    by (4) at the mean bulk phi, the theory at the same phi."""
+    import granseg
+    x = np.array([p["gstar"] if p["g"] > 0 else 0.0 for p in points])
+    y = np.array([p["Lambda"] for p in points])
+    e = np.array([p["Lambda_err"] for p in points])
+    A = np.vstack([np.ones_like(x), x]).T / e[:, None]
+    cov = np.linalg.inv(A.T @ A)
+    lam0, s = cov @ (A.T @ (y / e))
+    chi2 = float(np.sum(((y - lam0 - s * x) / e) ** 2))
+    phib = float(np.mean([p["phi_bulk"] for p in points]))
+    c1 = granseg.coefficients(d=3, M=M, omega=OMEGA, phi=phib, alpha=ALPHA, order=1)
+    ps, beta = float(c1.p_star), float(c1.beta)
+    D0, D0e = hom["D0_star"], hom["D0_star_err"]
+    D = -D0 * (1 + beta * s)
+    DT = D0 * (lam0 - ps * s)
+    D_err = math.sqrt((D0 * beta) ** 2 * cov[1, 1] + ((1 + beta * s) * D0e) ** 2)
+    DT_err = math.sqrt(D0 ** 2 * (cov[0, 0] + ps ** 2 * cov[1, 1] - 2 * ps * cov[0, 1])
+                       + ((lam0 - ps * s) * D0e) ** 2)
+    row = {"phi": phi, "phi_bulk": phib,
+           "phi_bulk_spread": float(np.ptp([p["phi_bulk"] for p in points])),
+           "omega": OMEGA, "M": M, "alpha": ALPHA, "points": len(points), "chi2": chi2,
+           "Lambda0": float(lam0), "Lambda0_err": float(cov[0, 0] ** 0.5), "slope": float(s),
+           "slope_err": float(cov[1, 1] ** 0.5), "p_star": ps, "beta": beta,
+           "D0_star": D0, "D0_star_err": D0e, "D_star": float(D), "D_star_err": D_err,
+           "DT_star": float(DT), "DT_star_err": DT_err, "gamma_homogeneous": hom["gamma"],
+           "statuses": "; ".join(f"g={p['g']:g}: {p['status']}" for p in points)}
+    for order in ORDERS:
+        c = granseg.coefficients(d=3, M=M, omega=OMEGA, phi=phib, alpha=ALPHA, order=order)
+        row[f"D0_star_sonine{order}"] = float(c.D0_star)
+        row[f"D_star_sonine{order}"] = float(c.D_star)
+        row[f"DT_star_sonine{order}"] = float(c.DT_star)
+        row[f"Lambda0_sonine{order}"] = float(granseg.thermal_diffusion_factor(
+            d=3, M=M, omega=OMEGA, phi=phib, alpha=ALPHA, gstar=0.0, order=order))
+    return row
+
+
+def slab_point(sc: dict, r: dict) -> dict:
+    return {"phi": sc["system"]["phi"], "g": sc["field"]["g"], "gstar": r["gstar"],
+            "gstar_err": r["gstar_err"], "Lambda": r["Lambda"], "Lambda_err": r["Lambda_err"],
+            "status": r["Lambda_status"], "curvature": r["curvature"],
+            "curvature_err": r["curvature_err"], "phi_bulk": r["phi_bulk"],
+            "gamma": r["gamma"], "gamma_err": r["gamma_err"], "seed": sc["budget"]["seed"],
+            "wall_time": r["wall_time"]}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--data", default=str(ROOT / "granseg" / "data"))
+    ap.add_argument("--runs", default="granseg-runs/enskog_diffusion")
+    ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--phis", default="0.1,0.2")
+    args = ap.parse_args(argv)
+    phis = [float(x) for x in args.phis.split(",")]
+    data = Path(args.data)
+    rows, points, scenes = [], [], []
+    for i, phi in enumerate(phis):
+        scs = [slab_scene(phi, g, 3 * i + k) for k, g in enumerate(GRAVITY)]
+        hsc = d0_scene(phi, i)
+        with ProcessPoolExecutor(max_workers=max(1, args.workers)) as ex:
+            res = list(ex.map(_run, [(s, args.runs) for s in [hsc] + scs]))
+        pts = [slab_point(s, r) for s, r in zip(scs, res[1:])]
+        for p in pts:
+            print(json.dumps(p), flush=True)
+        rows.append(fit(phi, pts, res[0]))
+        points += pts
+        scenes += [hsc] + scs
+        print(json.dumps(rows[-1]), flush=True)
+        cols = list(rows[0])
+        with open(data / "enskog_diffusion.csv", "w", newline="") as fh:
+            wr = csv.DictWriter(fh, cols)
+            wr.writeheader()
+            wr.writerows(rows)
+        (data / "enskog_diffusion.json").write_text(json.dumps(
+            {"rows": rows, "slab_points": points, "scenes": scenes}, indent=1, default=float))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
