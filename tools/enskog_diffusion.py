@@ -95,9 +95,8 @@ def fit(phi: float, points: list[dict], hom: dict) -> dict:
     x = np.array([p["gstar"] if p["g"] > 0 else 0.0 for p in points])
     y = np.array([p["Lambda"] for p in points])
     e = np.array([p["Lambda_err"] for p in points])
-    A = np.vstack([np.ones_like(x), x]).T / e[:, None]
-    cov = np.linalg.inv(A.T @ A)
-    lam0, s = cov @ (A.T @ (y / e))
+    (s, lam0), cov = np.polyfit(x, y, 1, w=1.0 / e, cov="unscaled")
+    cov = cov[::-1, ::-1]  # order (Lambda_0, s)
     chi2 = float(np.sum(((y - lam0 - s * x) / e) ** 2))
     phib = float(np.mean([p["phi_bulk"] for p in points]))
     c1 = granseg.coefficients(d=3, M=M, omega=OMEGA, phi=phib, alpha=ALPHA, order=1)
