@@ -418,3 +418,22 @@ def test_stored_fig3_points_carry_the_theory_at_their_phi():
             assert r[f"Lambda_sonine{order}"] == pytest.approx(float(lam), rel=1e-9)
         if r["status"] == "measured":
             assert r["Lambda_err"] < 0.1
+
+
+def test_diffusion_inversion_of_4_recovers_the_coefficients():
+    """tools.enskog_diffusion.fit inverts (4): fed with the theory's Lambda at three g* and
+    its D0* (phi = 0.1, sigma0/sigma = 2, m0/m = 1, second Sonine), it returns that order's
+    D* and D^T* (Lambda is exactly linear in g*: chi2 = 0)."""
+    import granseg
+    from tools.enskog_diffusion import ALPHA, M, OMEGA, fit
+
+    c = granseg.coefficients(d=3, M=M, omega=OMEGA, phi=0.1, alpha=ALPHA, order=2)
+    pts = [{"g": g, "gstar": gs, "phi_bulk": 0.1, "status": "measured", "Lambda_err": 0.03,
+            "Lambda": float(granseg.thermal_diffusion_factor(d=3, M=M, omega=OMEGA, phi=0.1,
+                                                             alpha=ALPHA, gstar=gs, order=2))}
+           for g, gs in ((0.0, 0.0), (0.01, -0.2), (0.02, -0.4))]
+    row = fit(0.1, pts, {"D0_star": float(c.D0_star), "D0_star_err": 0.0, "gamma": 1.0})
+    assert row["chi2"] == pytest.approx(0.0, abs=1e-18)
+    assert row["D_star"] == pytest.approx(float(c.D_star), rel=1e-9)
+    assert row["DT_star"] == pytest.approx(float(c.DT_star), rel=1e-9)
+    assert row["D_star_sonine2"] == pytest.approx(float(c.D_star), rel=1e-12)
