@@ -36,6 +36,23 @@ def gamma_min() -> sp.Expr:
     return sp.simplify(g)
 
 
+def cubic(d_: sp.Expr = d) -> tuple[sp.Expr, sp.Expr]:
+    """(p, q) with (n4.1) equivalent to s³ + p s + q = 0, s = sqrt(M + gamma) > 0.
+
+    With gamma = s² - M the factor sqrt(M + gamma) of (n6) becomes s and F is a depressed
+    cubic in s times a positive factor (derived here, and checked: a residual of any other
+    form raises). p < 0, q <= 0, so the cubic has exactly one positive root, its largest
+    (s³ + p s + q is negative on (0, sqrt(-p/3)] and convex beyond): the runtime solver's
+    closed-form start (Viète's trigonometric / hyperbolic form), polished by Newton on F."""
+    s = sp.Symbol("s", positive=True)
+    num, _den = sp.fraction(sp.together(sp.simplify(residual(d_).subs(gamma, s**2 - M))))
+    poly = sp.Poly(sp.expand(num), s)
+    c3, c2, c1, c0 = (poly.all_coeffs() + [0] * 4)[:4] if poly.degree() == 3 else (None,) * 4
+    if c3 is None or c2 != 0:
+        raise ValueError(f"(n4.1) is not a depressed cubic in sqrt(M + gamma) for d = {d_}")
+    return sp.factor(c1 / c3), sp.factor(c0 / c3)
+
+
 def dgamma_dphi(d_: sp.Expr = d) -> sp.Expr:
     """d gamma/d phi by implicit differentiation of (n4.1)                         (n7)
 

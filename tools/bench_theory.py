@@ -4,7 +4,10 @@ Times, in one run, the generated chain (closures -> gamma -> d gamma/d phi -> D0
 -> Lambda) for every Sonine order against a plain baseline: the same formulas lambdified
 by SymPy to numpy, with gamma solved per point by scipy.optimize.brentq. Prints
 evaluations per second per core and the ratio, plus how far order N moves Lambda from
-order N-1 (what the extra time buys).
+order N-1 (what the extra time buys). The points are independent and random (every
+parameter, so also the gas-only part, changes from point to point). Times are this
+process's CPU time (``time.process_time``; everything runs on one thread), i.e. the rate
+per core, less sensitive than wall time to other jobs on a shared machine.
 """
 from __future__ import annotations
 
@@ -103,11 +106,12 @@ def _baseline_galerkin(order: int):
 
 
 def _time(fn, repeat: int = 3) -> float:
+    """Best of ``repeat`` runs, in CPU seconds of this (single-threaded) process."""
     best = np.inf
     for _ in range(repeat):
-        t = time.perf_counter()
+        t = time.process_time()
         fn()
-        best = min(best, time.perf_counter() - t)
+        best = min(best, time.process_time() - t)
     return best
 
 
@@ -121,7 +125,7 @@ def main(argv: list[str] | None = None) -> int:
 
     Mv, wv, pv, av = _points(args.n)
     orders = granseg.chain.orders(3)
-    print(f"{'order':>5} {'granseg [eval/s]':>18} {'baseline [eval/s]':>18} {'ratio':>8} {'agree':>9}")
+    print(f"{'order':>5} {'granseg [eval/s/core]':>22} {'baseline [eval/s/core]':>23} {'ratio':>8} {'agree':>9}")
     previous, t_prev = None, None
     for order in orders:
         run = lambda: granseg.thermal_diffusion_factor(M=Mv, omega=wv, phi=pv, alpha=av, order=order)  # noqa: E731
@@ -133,7 +137,7 @@ def main(argv: list[str] | None = None) -> int:
         lam = run()
         agree = np.max(np.abs(base(Mv[:200], wv[:200], pv[:200], av[:200]) - lam[:200]) / (1 + np.abs(lam[:200])))
         rate_k, rate_b = args.n / t_k, nb / t_b
-        print(f"{order:>5} {rate_k:>18.3e} {rate_b:>18.3e} {rate_k / rate_b:>8.0f} {agree:>9.1e}")
+        print(f"{order:>5} {rate_k:>22.3e} {rate_b:>23.3e} {rate_k / rate_b:>8.0f} {agree:>9.1e}")
         if previous is not None:
             shift = np.median(np.abs(lam - previous))
             print(f"      order {order} vs {order - 1}: median |delta Lambda| = {shift:.3g}; "

@@ -68,17 +68,35 @@ SONINE_ORDERS = {
        for n in range(3, KERNEL_N_MAX + 1)},
 }
 
-#: Layout of the tuple ``sonine_system<N>`` returns (row-major matrices); galerkin_solve reads it.
+#: The pieces of ``derivations.higher_sonine.system`` the order-N kernels are made of.
 SYSTEM_LAYOUT = ("A", "sB", "sA", "sC", "K", "G", "gA", "gB")
+#: Points per block in the drivers of the Galerkin orders: the block kernel
+#: ``transport_block<N>`` runs the same straight-line code on a block of points, a loop
+#: the compiler vectorises (SIMD across points); 64 rows of 12 inputs stay in L1.
+BLOCK = 64
+#: numba options of the block kernels. error_model="numpy": a float division does not
+#: test for zero (it would give inf/nan, which chain.require_finite reports; no branch in
+#: the loop, so it vectorises). fastmath contract only (fused multiply-add: one rounding
+#: instead of two; no reassociation, no assumption that values are finite, so NaN and
+#: inf propagate as without it).
+BLOCK_OPTIONS = 'cache=True, error_model="numpy", fastmath={"contract"}'
 
 
 @dataclass
 class Function:
+    """A scalar kernel; with ``block``, a loop over points i < n of the same body, reading
+    the variables ``args`` from the rows of x[:, i] and writing ``returns`` to out[:, i]."""
+
     name: str
     args: list[str]
     doc: str
     body: list[tuple[str, str]]
     returns: str
+    block: bool = False
+
+    @property
+    def outputs(self) -> list[str]:
+        return [r.strip() for r in self.targets.split(",")]
 
     @property
     def targets(self) -> str:
@@ -93,10 +111,14 @@ class Function:
 
 
 class KernelPrinter(PythonCodePrinter):
-    """Python source that numba compiles: math.* functions, float literals for rationals."""
+    """Python source that numba compiles: math.* functions, float literals for rationals.
 
-    def __init__(self) -> None:
+    ``reciprocal``: negative powers as 1.0/x**k (numba's x**-k is a call that stops the
+    loop vectoriser; the block kernels need straight-line arithmetic)."""
+
+    def __init__(self, reciprocal: bool = False) -> None:
         super().__init__({"fully_qualified_modules": True, "standard": "python3"})
+        self.reciprocal = reciprocal
 
     def _print_Rational(self, expr: sp.Rational) -> str:
         return f"({float(expr.p)!r}/{float(expr.q)!r})"
@@ -109,13 +131,17 @@ class KernelPrinter(PythonCodePrinter):
             return f"(1.0/math.sqrt({self._print(base)}))"
         if exp.is_Rational and exp.q == 2:
             # x**(k/2) = sqrt(x)**k: exact integer power of a correctly rounded sqrt.
+            if self.reciprocal and exp.p < 0:
+                return f"(1.0/math.sqrt({self._print(base)})**{int(-exp.p)})"
             return f"math.sqrt({self._print(base)})**{int(exp.p)}"
+        if self.reciprocal and exp.is_Integer and exp < -1:
+            return f"(1.0/{self.parenthesize(base, 1000)}**{int(-exp)})"
         return super()._print_Pow(expr, rational)
 
 
-def emit(name: str, args, outputs: dict[str, sp.Expr], doc: str) -> Function:
+def emit(name: str, args, outputs: dict[str, sp.Expr], doc: str, reciprocal: bool = False) -> Function:
     """CSE-reduce ``outputs`` and print them as the body of a scalar kernel."""
-    printer = KernelPrinter()
+    printer = KernelPrinter(reciprocal)
     names = list(outputs)
     exprs = [sp.sympify(outputs[k]) for k in names]
     replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), order="canonical")
@@ -153,6 +179,9 @@ def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
              {"F": temperature_ratio.residual(d)}, "F = gamma zeta0* - M zeta*. (n4.1)"),
         emit("residual_dgamma", [gamma, M, omega, alpha, alpha0, chi, chi0],
              {"dF": temperature_ratio.residual_dgamma(d)}, "dF/dgamma, for Newton. (n4.1)"),
+        emit("gamma_cubic", [M, omega, alpha, alpha0, chi, chi0],
+             dict(zip(("p", "q"), temperature_ratio.cubic(d))),
+             "(p, q): (n4.1) is s**3 + p s + q = 0 in s = sqrt(M + gamma); the solver's start."),
         emit("dgamma_dphi", [M, omega, alpha, alpha0, gamma, chi, dchi, chi0, dchi0],
              {"dgamma_dphi_": temperature_ratio.dgamma_dphi(d)},
              "d gamma/d phi by implicit differentiation of (n4.1). (n7)"),
@@ -207,10 +236,49 @@ def stale_digests() -> list[Path]:
     return stale
 
 
+def elimination(n: int, a, rhs: list[list[str]], tag: str) -> tuple[list[tuple[str, str]], list[list[str]]]:
+    """Straight-line Gaussian elimination of the n x n system a x = rhs (a[r][c], rhs[col][r]:
+    names of local variables), every right-hand side at once, and back substitution.
+
+    No pivoting: the pivots are the diagonal of the Sonine matrices, which dominate (the
+    basis is orthogonal in the Maxwellian weight); measured against 50-digit mpmath on the
+    grid of tests/test_sonine_kernels.py, the error equals that of partial pivoting
+    (6.8e-12 worst at N = 6). Code without branches is what lets the block loop vectorise.
+    Returns the lines and the solution names x[col][r]."""
+    a = [list(row) for row in a]
+    rhs = [list(col) for col in rhs]
+    lines: list[tuple[str, str]] = []
+    for c in range(n):
+        lines.append((f"{tag}p{c}", f"1.0/{a[c][c]}"))
+        for r in range(c + 1, n):
+            f = f"{tag}f{r}_{c}"
+            lines.append((f, f"{a[r][c]}*{tag}p{c}"))
+            for j in range(c + 1, n):
+                new = f"{tag}a{r}_{j}_{c}"
+                lines.append((new, f"{a[r][j]} - {f}*{a[c][j]}"))
+                a[r][j] = new
+            for k, col in enumerate(rhs):
+                new = f"{tag}b{k}_{r}_{c}"
+                lines.append((new, f"{col[r]} - {f}*{col[c]}"))
+                col[r] = new
+    x = [[""] * n for _ in rhs]
+    for c in range(n - 1, -1, -1):
+        for k, col in enumerate(rhs):
+            terms = "".join(f" - {a[c][j]}*{x[k][j]}" for j in range(c + 1, n))
+            x[k][c] = f"{tag}x{k}_{c}"
+            lines.append((x[k][c], f"({col[c]}{terms})*{tag}p{c}" if terms else f"{col[c]}*{tag}p{c}"))
+    return lines, x
+
+
 def galerkin_functions(N: int, d: sp.Expr, module, labels: str) -> list[Function]:
-    """``sonine_system<N>`` (every matrix element and source, CSE-reduced, in the layout
-    SYSTEM_LAYOUT) and ``transport_sonine<N>``, which evaluates it at theta = M/gamma,
-    kappa = (1+alpha0)/(1+M) and hands it to the template's galerkin_solve."""
+    """``transport_block<N>`` and ``transport_sonine<N>`` of a Galerkin order.
+
+    The block kernel is one straight-line body per point, looped over a block of points
+    (the loop the compiler vectorises): theta = M/gamma, kappa = (1+alpha0)/(1+M); every
+    matrix element and source of ``module.system(N, d)`` (CSE-reduced together); the gas's
+    distortions g = G^-1 (gA, gB) (N-1 polynomials S^1 ... S^(N-1)); then
+    b = A^-1 (sB, sA - K g_A, sC - K g_B) and D = -gamma b_0 (derivations/higher_sonine.py),
+    both solves unrolled (``elimination``). ``transport_sonine<N>`` is the same for one point."""
     from derivations.symbols import STATE
 
     pieces = module.system(N, d)
@@ -219,18 +287,35 @@ def galerkin_functions(N: int, d: sp.Expr, module, labels: str) -> list[Function
         m = pieces[name]
         for i in range(m.rows):
             for j in range(m.cols):
-                v = m[i, j]  # a plain number would print as an int and break the float tuple
+                v = m[i, j]  # a plain number would print as an int
                 outputs[f"{name}_{i}_{j}" if m.cols > 1 else f"{name}_{i}"] = sp.Float(float(v)) if v.is_Number else v
-    system = emit(f"sonine_system{N}", list(module.SYSTEM_ARGS), outputs,
-                  f"Matrix elements and sources of the order-{N} Galerkin problem, layout {SYSTEM_LAYOUT}.")
     state = [str(a) for a in STATE]
-    body = [("theta", "M/gamma"), ("kappa", "(1.0 + alpha0)/(1.0 + M)"),
-            ("e", f"sonine_system{N}({', '.join(system.args)})"),
-            ("D0_star, DT_star, D_star", f"galerkin_solve({N}, gamma, e)")]
+    system = emit(f"transport_block{N}", list(module.SYSTEM_ARGS), outputs, "", reciprocal=True)
+    body = [("theta", "M/gamma"), ("kappa", "(1.0 + alpha0)/(1.0 + M)"), *system.body]
+    n1 = N - 1
+    g_lines, g = elimination(n1, [[f"G_{i}_{j}" for j in range(n1)] for i in range(n1)],
+                             [[f"gA_{i}" for i in range(n1)], [f"gB_{i}" for i in range(n1)]], "g")
+    body += g_lines
+    rhs = [[f"sB_{i}" for i in range(N)]]
+    for k, (src, name) in enumerate((("sA", "rA"), ("sC", "rC"))):
+        col = []
+        for i in range(N):
+            body.append((f"{name}_{i}", f"{src}_{i}" + "".join(f" - K_{i}_{j}*{g[k][j]}" for j in range(n1))))
+            col.append(f"{name}_{i}")
+        rhs.append(col)
+    a_lines, b = elimination(N, [[f"A_{i}_{j}" for j in range(N)] for i in range(N)], rhs, "a")
+    body += a_lines
+    body += [("D0_star", f"-gamma*{b[0][0]}"), ("DT_star", f"-gamma*{b[1][0]}"), ("D_star", f"-gamma*{b[2][0]}")]
+    block = Function(f"transport_block{N}", state,
+                     f"(D0*, D^T*, D*) in Sonine order {N} at points i < n: {labels}, x: rows {', '.join(state)}.",
+                     body, "(D0_star, DT_star, D_star)", block=True)
+    one = [("x", f"np.empty(({len(state)}, 1))"), ("r", "np.empty((3, 1))"),
+           *[(f"x[{k}, 0]", a) for k, a in enumerate(state)],
+           ("_", f"transport_block{N}(x, r, 1)")]
     transport = Function(f"transport_sonine{N}", state,
-                         f"(D0*, D^T*, D*) in Sonine order {N}: {labels}, N x N in the kernel.",
-                         body, "(D0_star, DT_star, D_star)")
-    return [system, transport]
+                         f"(D0*, D^T*, D*) in Sonine order {N} at one point (transport_block{N}).",
+                         one, "(r[0, 0], r[1, 0], r[2, 0])")
+    return [block, transport]
 
 
 def digest(paths: list[str]) -> str:
@@ -257,10 +342,13 @@ def render_all() -> dict[Path, str]:
         k = {fn.name: fn for fn in fns}
         if k["residual"].args[0] != "gamma":
             raise RuntimeError("residual must take gamma first: solve_gamma passes its iterate there")
+        if k["gamma_cubic"].args != k["residual"].args[1:] or k["gamma_cubic"].args[0] != "M":
+            raise RuntimeError("gamma_cubic must take residual's arguments after gamma, M first (gamma = s**2 - M)")
         out[GENERATED / f"kernels_d{d}.py"] = template.render(
             d=d, closure_name=CLOSURES[d].name, functions=fns, k=k, parameters=parameters,
             gamma_args=k["residual"].args[1:], orders=orders,
-            sources=sources, digest=digest(sources), fields=FIELDS, system_layout=SYSTEM_LAYOUT,
+            sources=sources, digest=digest(sources), fields=FIELDS, block=BLOCK, block_options=BLOCK_OPTIONS,
+            galerkin=[n for n, e in SONINE_ORDERS.items() if e.galerkin],
             has_mu0=CLOSURES[d].mu0_excess is not None,
         )
     return out

@@ -1,0 +1,73 @@
+"""Dense elastic limit beyond N = 2: the structure of classical Enskog theory for mixtures.
+
+In the elastic Enskog (revised Enskog) theory of a binary rigid-sphere mixture the
+first-order inhomogeneous terms keep the polynomial form of the dilute (Boltzmann) theory,
+only with density-dependent scalar factors: for each species a multiple of C_i (the
+diffusion forces) plus a multiple of (C_i² - (d+2)/2) C_i (∇ln T), nothing else. The
+collisional transfer of f^(0) (the partner's distribution at contact, expanded to first
+order in the gradients) only rescales these two terms. Sources: López de Haro, Cohen &
+Kincaid, J. Chem. Phys. 78, 2746 (1983), eqs. for the first-order Enskog equation of a
+multicomponent mixture; Kincaid, Cohen & López de Haro, J. Chem. Phys. 86, 963 (1987)
+(KCM87), thermal diffusion in the same theory; for one component, Chapman & Cowling,
+"The Mathematical Theory of Non-Uniform Gases", 3rd ed. (1970), ch. 16, where the factor of
+the heat-conduction source is 1 + (3/5) b n χ.
+
+So at α = α0 = 1 (and then γ = 1, θ = M) the collisional-transfer projections of every
+source onto the Sonine rows p ≥ 2 must vanish, for the intruder and for the gas's own
+distortion, at every order; the engine computes them from the inelastic collision rule with
+no such assumption, so this is a check that can fail (and does not hold at α0 < 1).
+"""
+import pytest
+import sympy as sp
+
+from derivations import collision_integrals as ci, higher_sonine as hs
+from derivations.symbols import M, alpha, alpha0, chi, chi0, dchi, dgamma, dmu0, gamma, omega, phi
+
+#: Highest row with stored moments (derivations/tables): index 7 for d = 3, 5 for d = 2.
+TOP = {3: 8, 2: 6}
+#: Generic exact values of the parameters the rows depend on.
+POINT = {M: sp.Rational(7, 3), omega: sp.Rational(5, 4), phi: sp.Rational(1, 5), chi: sp.Rational(13, 7),
+         chi0: sp.Rational(11, 5), dchi: sp.Rational(17, 3), dmu0: sp.Rational(9, 4), dgamma: 0}
+
+
+def _intruder_rows(N, d_, a0, g):
+    at = {**POINT, alpha0: a0, gamma: g, ci.theta: POINT[M] / g, ci.mu: 1 / (1 + POINT[M])}
+    src = hs.intruder_sources(N, sp.Integer(d_))
+    return {k: [sp.nsimplify(sp.simplify(v.subs(at))) for v in src[k]] for k in ("A0", "C0")}
+
+
+@pytest.mark.parametrize("d_", [3, 2])
+def test_elastic_transfer_rows_above_one_vanish_for_the_intruder(d_):
+    """α0 = 1, γ = 1: rows p = 2 ... N-1 of the ∇T and ∇n sources (kinetic + collisional
+    transfer, incl. the μ0 factor) are exactly 0, at N = 8 (d = 3) and 6 (d = 2); rows 0, 1 are
+    not. With α0 = 1/2 (and its own γ ≠ 1) row 2 of the ∇T source is not 0."""
+    N = TOP[d_]
+    rows = _intruder_rows(N, d_, 1, 1)
+    for k, r in rows.items():
+        assert all(v == 0 for v in r[2:]), (k, r[2:])
+        assert r[0] != 0, k
+    assert rows["A0"][1] != 0
+    inelastic = _intruder_rows(3, d_, sp.Rational(1, 2), sp.Rational(3, 2))
+    assert inelastic["A0"][2] != 0
+
+
+@pytest.mark.parametrize("d_", [3, 2])
+def test_elastic_transfer_rows_above_one_vanish_for_the_gas(d_):
+    """α = 1: the gas's own ∇T and ∇n sources on rows p = 2 ... N-1 are exactly 0 (its
+    distortion is then driven through S^(1) only, as in C&C ch. 16), and its ∇n source
+    vanishes on every row (an elastic one-component gas has no first-order response to ∇n);
+    at α = 1/2 neither holds."""
+    N = TOP[d_]
+    src = hs.gas_sources(N, sp.Integer(d_))
+    for a, vanish in ((1, True), (sp.Rational(1, 2), False)):
+        at = {**POINT, alpha: a}
+        for k in ("A", "B"):
+            vals = [sp.nsimplify(sp.simplify(v.subs(at))) for v in src[k]]  # rows 1 ... N-1
+            if k == "B" and vanish:
+                assert vals[0] == 0
+            else:
+                assert vals[0] != 0, (k, a)
+            if vanish:
+                assert all(v == 0 for v in vals[1:]), (k, vals[1:])
+            else:
+                assert any(v != 0 for v in vals[1:]), k
