@@ -59,17 +59,26 @@ def validate(d, M, omega, phi, alpha, alpha0=None, gstar=0.0, order=1) -> tuple[
     return p, order
 
 
+def _table(p: Parameters, order: int, dgamma: bool, equipartition: bool) -> np.ndarray:
+    """The compiled chain's output array out[point, field] (columns FIELDS)."""
+    mod = kernels(p.d)
+    flat = p.flat()
+    out = np.empty((flat[0].size, len(mod.FIELDS)))
+    mod.evaluate(*flat, order, bool(dgamma), bool(equipartition), out)
+    return out
+
+
+def _columns(out: np.ndarray, p: Parameters) -> dict[str, np.ndarray]:
+    return {name: out[:, i].reshape(p.shape) for i, name in enumerate(fields(p.d))}
+
+
 def run(p: Parameters, order: int, *, dgamma: bool = True, equipartition: bool = False) -> dict[str, np.ndarray]:
     """The compiled chain on validated parameters: {field: array of p.shape}.
 
     dgamma=False drops d gamma/d phi from D* (the criterion of the paper's Ref. [G08]);
     equipartition=True imposes T0 = T.
     """
-    mod = kernels(p.d)
-    flat = p.flat()
-    out = np.empty((flat[0].size, len(mod.FIELDS)))
-    mod.evaluate(*flat, order, bool(dgamma), bool(equipartition), out)
-    return {name: out[:, i].reshape(p.shape) for i, name in enumerate(mod.FIELDS)}
+    return _columns(_table(p, order, dgamma, equipartition), p)
 
 
 def require_finite(values: dict[str, np.ndarray], names, p: Parameters) -> None:
@@ -91,8 +100,12 @@ def evaluate(d, M, omega, phi, alpha, alpha0=None, gstar=0.0, order=1, *, dgamma
     (at gstar; lim Lambda/|g*| for gstar = -inf) and the solver's iterations.
     """
     p, order = validate(d, M, omega, phi, alpha, alpha0, gstar, order)
-    values = run(p, order, dgamma=dgamma, equipartition=equipartition)
-    require_finite(values, [f for f in fields(p.d) if f != "iterations"], p)
+    out = _table(p, order, dgamma, equipartition)
+    values = _columns(out, p)
+    # One pass over the whole table (the iteration count is always finite); per-field
+    # column passes cost about a third of the time of order 1 on large arrays.
+    if not np.isfinite(out).all():
+        require_finite(values, [f for f in fields(p.d) if f != "iterations"], p)
     return p, values
 
 

@@ -72,7 +72,7 @@ def check_dimension(d) -> int:
 #: The Sonine order used when none is given: the lowest that the convergence study
 #: (``granseg convergence``, README "Sonine order") finds converged to 1 % in Lambda against
 #: the highest emitted order over the windows of the paper's figures fig2-fig6 (order 3:
-#: 2.8 % on fig2, 3.1 % on fig6; order 4: <= 0.9 %), at about 5 us per point.
+#: 2.8 % on fig2, 3.1 % on fig6; order 4: <= 0.9 %), at below 1 us per point.
 DEFAULT_ORDER = 4
 
 

@@ -22,6 +22,7 @@ import sympy as sp
 
 from derivations import collision_integrals as ci, higher_sonine as hs
 from derivations.symbols import M, alpha, alpha0, chi, chi0, dchi, dgamma, dmu0, gamma, omega, phi
+from tests.reference import chapman_cowling as cc
 
 #: Highest row with stored moments (derivations/tables): index 7 for d = 3, 5 for d = 2.
 TOP = {3: 8, 2: 6}
@@ -71,3 +72,40 @@ def test_elastic_transfer_rows_above_one_vanish_for_the_gas(d_):
                 assert all(v == 0 for v in vals[1:]), (k, vals[1:])
             else:
                 assert any(v != 0 for v in vals[1:]), k
+
+
+# --------------------------------------------------------------------------------------
+# The elastic dense coefficients at N = 3, computed independently
+# --------------------------------------------------------------------------------------
+POINTS = [(M_, w_, f_) for (M_, w_) in ((2.5, 1.6), (0.2, 0.7), (8.0, 2.0)) for f_ in (0.1, 0.25, 0.4)]
+
+
+@pytest.mark.parametrize("M_,w_,phi_", POINTS)
+def test_dense_elastic_third_approximation_is_the_classical_one(M_, w_, phi_):
+    """α = α0 = 1, φ = 0.1-0.4: D0*, D*, D^T* and Λ of granseg's order-3 kernel against an
+    independent third Sonine approximation (tests/reference/chapman_cowling.py::
+    reduced_coefficients_order): rigid-sphere brackets [S^p C0, S^q C0]', [S^p C, S^q C0]''
+    and the gas's own brackets by direct quadrature of their definitions (Chapman & Cowling
+    ch. 4), Enskog's chi0, chi factors, the classical dense sources (rows 0, 1 only: López de
+    Haro, Cohen & Kincaid 1983; Kincaid, Cohen & López de Haro 1987; C&C ch. 16), no engine
+    code. Relative agreement ≤ 1e-8 (measured ~1e-14); Λ = (β D^T* - p*(D0* + D*))/(β D0*)
+    at g* = 0, (4), with the reference's own Carnahan–Starling p*, β."""
+    import granseg
+
+    ref = cc.reduced_coefficients_order(M_, w_, phi_, 3)
+    c = granseg.coefficients(d=3, M=M_, omega=w_, phi=phi_, alpha=1.0, order=3)
+    for name in ("D0_star", "D_star", "DT_star"):
+        assert abs(getattr(c, name) / ref[name] - 1) < 1e-8, name
+    p, b = float(cc.pressure_cs(phi_)), float(cc.beta_cs(phi_))
+    lam = (b * ref["DT_star"] - p * (ref["D0_star"] + ref["D_star"])) / (b * ref["D0_star"])
+    got = granseg.thermal_diffusion_factor(d=3, M=M_, omega=w_, phi=phi_, alpha=1.0, order=3)
+    assert abs(got / lam - 1) < 1e-8
+
+
+def test_quadrature_brackets_reproduce_the_second_approximation():
+    """The same quadrature route at N = 2 equals the reference's closed-form Omega-integral
+    second approximation (C&C ch. 9) to 1e-12: the order-N continuation adds nothing at N = 2."""
+    for M_, w_, phi_ in POINTS[::4]:
+        a, b = cc.reduced_coefficients_order(M_, w_, phi_, 2), cc.reduced_coefficients(M_, w_, phi_, 2)
+        for name in a:
+            assert abs(a[name] / float(b[name]) - 1) < 1e-12, name

@@ -453,3 +453,94 @@ def numerical_transfer_source(M1: float) -> tuple[float, float]:
         # divide by (2T/m0)^(1/2) N_q and convert sigma12^3 chi0 n = 3 κ/(4π)
         out.append(float(3 / (4 * np.pi) * proj / (np.sqrt(2 / M1) * float(SONINE_NORMS[q]))))
     return out[0], out[1]
+
+
+# --------------------------------------------------------------------------------------
+# Order N (elastic, dense, tracer limit) from brackets by quadrature
+# --------------------------------------------------------------------------------------
+def _sonine_values(p: int, x):
+    """S^(p)_{3/2}(x) at float64 x (C&C ch. 7 normalisation, coefficients of _sonine_coeffs)."""
+    return sum(float(c) * x**k for k, c in enumerate(_sonine_coeffs(p)))
+
+
+@functools.lru_cache(maxsize=None)
+def numerical_bracket_matrices(M1: float, N: int):
+    """(a, h) by quadrature of the bracket definitions (C&C ch. 4) for rigid spheres, in
+    units of Omega^(1)(1):  a[p, q] = [S^p C0, S^q C0]'_01 (p, q < N), h[p, q] =
+    [S^p C, S^q C0]''_01 (gas polynomial p = 1 ... N-1 at row p - 1, tracer q < N).
+    With M1 = 1/2 the same grid gives the one-component gas: a + h-like brackets of
+    C&C ch. 9 (see gas_bracket_matrix). The grid (_quadrature_grid) is exact for the
+    polynomial dependence on G and on k up to N = 3 (degree 2(p+q)+2 <= 10)."""
+    import numpy as np
+
+    if N > 3:
+        raise ValueError("the quadrature grid is exact only up to N = 3")
+    M1 = float(M1)
+    M2 = 1.0 - M1
+    c0, c, c0p, cp, _, W = _quadrature_grid(M1)
+    C0, C0p = c0 * np.sqrt(M1 / 2), c0p * np.sqrt(M1 / 2)
+    C, Cp = c * np.sqrt(M2 / 2), cp * np.sqrt(M2 / 2)
+    O11 = np.pi / np.sqrt(2 * np.pi * M1 * M2)
+
+    def diff(X, Xp, p):
+        return _sonine_values(p, (X * X).sum(-1))[..., None] * X - _sonine_values(p, (Xp * Xp).sum(-1))[..., None] * Xp
+
+    d0 = [diff(C0, C0p, p) for p in range(N)]
+    dg = [diff(C, Cp, p) for p in range(1, N)]
+
+    def br(x, y):
+        return float(0.5 * (W * (x * y).sum(-1)).sum() / O11)
+
+    a = np.array([[br(d0[p], d0[q]) for q in range(N)] for p in range(N)])
+    h = np.array([[br(dg[p], d0[q]) for q in range(N)] for p in range(N - 1)])
+    return a, h
+
+
+def gas_bracket_matrix(N: int):
+    """[S^p C, S^q C]' + [S^p C1, S^q C2]'' of the one-component rigid-sphere gas (the
+    bracket of its linearised Boltzmann operator, C&C ch. 9: 4 Omega^(2)(2) at p = q = 1),
+    p, q = 1 ... N-1, in units of the gas's Omega^(1)(1); by quadrature at M1 = 1/2."""
+    a, h = numerical_bracket_matrices(0.5, N)
+    return a[1:, 1:] + h[:, 1:]
+
+
+def sonine_norm(q: int) -> mp.mpf:
+    """N_q = <C^2 S^(q)(C^2)^2> = (3/2) Γ(q+5/2)/(Γ(5/2) q!) (Maxwellian e^{-C^2}/π^{3/2})."""
+    return mp.mpf(3) / 2 * mp.gamma(q + mp.mpf(5) / 2) / (mp.gamma(mp.mpf(5) / 2) * mp.factorial(q))
+
+
+def reduced_coefficients_order(M, omega, phi, N: int) -> dict[str, float]:
+    """D0*, D^T*, D* of the elastic (α = α0 = 1) dense rigid-sphere tracer in the N-th
+    Sonine approximation (N <= 3), float64, from brackets by quadrature.
+
+    The structure is that of :func:`reduced_coefficients` at order 2, continued: tracer
+    S^0 ... S^(N-1); the gas's heat-conduction function with S^1 ... S^(N-1), solved from
+    the gas's own brackets (gas_bracket_matrix) with its Enskog source in S^1 only,
+    N_1 (1 + 12 φ chi/5) (C&C ch. 16); every source of the tracer in S^0, S^1 only
+    (:func:`sources`), the collisional transfer being a scalar factor on the dilute
+    polynomial form (López de Haro, Cohen & Kincaid, J. Chem. Phys. 78, 2746 (1983); the
+    thermal-diffusion case: Kincaid, Cohen & López de Haro, J. Chem. Phys. 86, 963 (1987));
+    the Enskog collision brackets are chi0 (tracer-gas) and chi (gas-gas) times the dilute
+    ones. At N = 2 this is :func:`reduced_coefficients` (tested), at N = 3 a new check.
+    """
+    import numpy as np
+
+    M, w, phi = float(M), float(omega), float(phi)
+    a, h = numerical_bracket_matrices(M / (1 + M), N)
+    chi, chi0 = float(chi_cs(phi)), float(chi0_bmcsl(phi, w))
+    norms = np.array([float(sonine_norm(q)) for q in range(N)])
+    pref = 8 / (np.sqrt(np.pi) * (1 + w) ** 2) * np.sqrt(M / (1 + M)) / chi0
+    coupling = np.zeros(N)
+    if N > 1:
+        gsrc = np.zeros(N - 1)
+        gsrc[0] = norms[1] * (1 + 12 / 5 * phi * chi)
+        ghat = np.linalg.solve(gas_bracket_matrix(N), gsrc)
+        coupling = chi0 / chi * np.sqrt((1 + M) / 2) * ((1 + w) / 2) ** 2 * (h.T @ ghat)
+    out = {}
+    for name, s in sources(M, w, phi).items():
+        r = np.zeros(N)
+        r[:min(N, 2)] = norms[:min(N, 2)] * np.array([float(x) for x in s])[:min(N, 2)]
+        if name == "DT_star":
+            r = r + coupling
+        out[name] = float(pref * np.linalg.solve(a.T, r)[0])
+    return out
