@@ -2,7 +2,7 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py, derivations/higher_sonine.py, derivations/tables/moments_d3.json
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 7cc7199a8406e8e4670628d3dab0e25db84dca7d7c845fb182d8fca7296a75cd
+# sources-sha256: d1997e5548b0bd48f0d8582b6097ead480ac0994acbdd4183aff73e39e286d5b
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 3 (hard spheres: Carnahan-Starling (7.2), BMCSL (7.3), (7.4)).
 
@@ -1928,9 +1928,9 @@ def solve_gamma(M, omega, alpha, alpha0, chi, chi0):
     iteration from the right (F is increasing and convex above gamma_min): no start luck.
     """
     lo = gamma_min(M, alpha0)
-    if residual(lo, M, omega, alpha, alpha0, chi, chi0) >= 0.0:
-        return lo, 0  # zeta* = 0 (alpha = 1): the root is gamma_min itself
     p, q = gamma_cubic(M, omega, alpha, alpha0, chi, chi0)
+    if q >= 0.0:
+        return lo, 0  # q = 0 iff zeta* = 0 (alpha = 1): F(gamma_min) = -M zeta* = 0, the root
     m = 2.0 * math.sqrt(-p / 3.0)
     t = 3.0 * q / (p * m)
     if t <= 1.0:
@@ -2049,13 +2049,13 @@ def evaluate_sonine2(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 @njit(cache=True)
 def evaluate_sonine3(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
     """``evaluate`` in Sonine order 3 (one compiled driver per order: a call in one order
-    never compiles the kernels of the others), 64 points at a time: the state of each
+    never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block3 on the block (vectorised), then Lambda."""
-    x = np.empty((12, 64))
-    r = np.empty((3, 64))
-    aux = np.empty((2, 64))
-    for start in range(0, M.shape[0], 64):
-        b = min(64, M.shape[0] - start)
+    x = np.empty((12, 128))
+    r = np.empty((3, 128))
+    aux = np.empty((2, 128))
+    for start in range(0, M.shape[0], 128):
+        b = min(128, M.shape[0] - start)
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
@@ -2109,13 +2109,13 @@ def evaluate_sonine3(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 @njit(cache=True)
 def evaluate_sonine4(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
     """``evaluate`` in Sonine order 4 (one compiled driver per order: a call in one order
-    never compiles the kernels of the others), 64 points at a time: the state of each
+    never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block4 on the block (vectorised), then Lambda."""
-    x = np.empty((12, 64))
-    r = np.empty((3, 64))
-    aux = np.empty((2, 64))
-    for start in range(0, M.shape[0], 64):
-        b = min(64, M.shape[0] - start)
+    x = np.empty((12, 128))
+    r = np.empty((3, 128))
+    aux = np.empty((2, 128))
+    for start in range(0, M.shape[0], 128):
+        b = min(128, M.shape[0] - start)
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
@@ -2169,13 +2169,13 @@ def evaluate_sonine4(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 @njit(cache=True)
 def evaluate_sonine5(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
     """``evaluate`` in Sonine order 5 (one compiled driver per order: a call in one order
-    never compiles the kernels of the others), 64 points at a time: the state of each
+    never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block5 on the block (vectorised), then Lambda."""
-    x = np.empty((12, 64))
-    r = np.empty((3, 64))
-    aux = np.empty((2, 64))
-    for start in range(0, M.shape[0], 64):
-        b = min(64, M.shape[0] - start)
+    x = np.empty((12, 128))
+    r = np.empty((3, 128))
+    aux = np.empty((2, 128))
+    for start in range(0, M.shape[0], 128):
+        b = min(128, M.shape[0] - start)
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
@@ -2229,13 +2229,13 @@ def evaluate_sonine5(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 @njit(cache=True)
 def evaluate_sonine6(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
     """``evaluate`` in Sonine order 6 (one compiled driver per order: a call in one order
-    never compiles the kernels of the others), 64 points at a time: the state of each
+    never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block6 on the block (vectorised), then Lambda."""
-    x = np.empty((12, 64))
-    r = np.empty((3, 64))
-    aux = np.empty((2, 64))
-    for start in range(0, M.shape[0], 64):
-        b = min(64, M.shape[0] - start)
+    x = np.empty((12, 128))
+    r = np.empty((3, 128))
+    aux = np.empty((2, 128))
+    for start in range(0, M.shape[0], 128):
+        b = min(128, M.shape[0] - start)
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])

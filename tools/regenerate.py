@@ -72,8 +72,9 @@ SONINE_ORDERS = {
 SYSTEM_LAYOUT = ("A", "sB", "sA", "sC", "K", "G", "gA", "gB")
 #: Points per block in the drivers of the Galerkin orders: the block kernel
 #: ``transport_block<N>`` runs the same straight-line code on a block of points, a loop
-#: the compiler vectorises (SIMD across points); 64 rows of 12 inputs stay in L1.
-BLOCK = 64
+#: the compiler vectorises (SIMD across points); its ~1000 numeric constants are set up
+#: once per call, and 128 columns of 12 inputs (12 kB) stay in L1.
+BLOCK = 128
 #: numba options of the block kernels. error_model="numpy": a float division does not
 #: test for zero (it would give inf/nan, which chain.require_finite reports; no branch in
 #: the loop, so it vectorises). fastmath contract only (fused multiply-add: one rounding
