@@ -9,14 +9,21 @@ Default run (each well under 20 s on one free core):
   elastic without gravity and inelastic with gravity;
 * energy bookkeeping: the heat the walls exchange equals the energy crossing the bulk
   planes, up to the (bounded) change of the energy content over the run.
-The precise physics (Fourier conductivity, elastic thermal diffusion factor, linear
-response, strong gravity) is in tests/test_slab_slow.py behind the slow marker.
+* check 3: the elastic light tracer's Lambda equals the classical (converged Sonine) value
+  and is resolved from the second Sonine's;
+* check 5: halving d ln T/dz leaves that Lambda unchanged;
+* check 6: at phi = 0 and g* ~ -1.7 the sign of Lambda is that of gamma - M.
+The scenes of checks 3, 5, 6 are in granseg.dsmc.slab_checks (budget "fast" here, "long" in
+tests/test_slab_slow.py and tools/slab_checks.py). The Fourier conductivity and the long
+versions are in tests/test_slab_slow.py behind the slow marker.
 """
 import math
 
 import pytest
 
+import granseg
 from granseg.dsmc import simulate
+from granseg.dsmc import slab_checks
 
 BUDGET = {"dt": 0.02, "sample_every": 0.2, "batches": 32, "checkpoint_every": 1e9}
 
@@ -117,3 +124,64 @@ def test_wall_heat_equals_plane_crossings():
     assert r.q_planes > 10 * bound
     assert abs(r.q_wall_bottom - r.q_planes) < bound
     assert abs(r.q_wall_top - r.q_planes) < bound
+
+
+def _theory(system, order, gstar=0.0):
+    return float(granseg.thermal_diffusion_factor(d=3, phi=0.0, gstar=gstar, order=order,
+                                                  **system))
+
+
+@pytest.fixture(scope="module")
+def light_tracer():
+    """Check 3's run (also check 5's full gradient). The intruders start from the second
+    Sonine's profile: what remains of the start biases Lambda toward Lambda[2], i.e. against
+    both assertions of check 3 (and equally in both runs of check 5)."""
+    start = round(_theory(slab_checks.LIGHT_TRACER, 2), 4)
+    return start, simulate(slab_checks.elastic_tracer("fast", seed=51, start=start),
+                           progress=False)
+
+
+def test_elastic_tracer_lambda_is_the_classical_value(light_tracer):
+    """(3): elastic light tracer (sigma0/sigma = 1/2, m0/m = 1/8), no thermostat: Lambda
+    within 3.5 sigma of the converged Sonine value (order 6, = the classical rigid-sphere
+    thermal diffusion factor of a dilute tracer; its remainder, ~0.002, is < sigma/2), with
+    sigma < 0.012 (2.7 % of Lambda); the second Sonine's Lambda, 16 % smaller, lies > 3.5
+    sigma away. gamma = 1 (elastic, no heating) within 3.5 sigma."""
+    start, r = light_tracer
+    sy = slab_checks.LIGHT_TRACER
+    lam_conv = _theory(sy, slab_checks.CONVERGED_ORDER)
+    lam2 = _theory(sy, 2)
+    assert r.Lambda_err < 0.012
+    assert abs(r.Lambda - lam_conv) < 3.5 * r.Lambda_err
+    assert abs(r.Lambda - lam2) > 3.5 * r.Lambda_err
+    assert abs(r.gamma - 1.0) < 3.5 * r.gamma_err
+    assert r.lambda_grad_max < 0.06
+
+
+def test_halving_the_gradient_leaves_lambda_unchanged(light_tracer):
+    """(5): the same tracer with T_top 0.25 -> 0.5 (d ln T/dz halved, same slab): the two
+    Lambda agree within 3.5 combined sigma, sigma_combined < 0.02 (4.5 % of Lambda, so a
+    change of 0.07, a sixth of Lambda, would fail). The bulk's ln T drop halves (10 %)."""
+    start, full = light_tracer
+    half = simulate(slab_checks.elastic_tracer("fast", seed=52, start=start,
+                                               walls=slab_checks.HALF_WALLS), progress=False)
+    err = math.hypot(full.Lambda_err, half.Lambda_err)
+    assert err < 0.02
+    assert abs(full.Lambda - half.Lambda) < 3.5 * err
+    assert half.dlnT == pytest.approx(full.dlnT / 2, rel=0.1)
+
+
+@pytest.mark.parametrize("k", [0, 1])
+def test_strong_gravity_sign_follows_gamma_minus_M(k):
+    """(6): phi = 0, g* ~ -1.7, alpha = alpha0 = 0.7, omega = 1, M = 1/2 and 2 (either side
+    of gamma = M): sign(Lambda) = sign(gamma - M) by > 3.5 sigma, with gamma and g* measured.
+    At g* = 0 the theory's sign is the opposite one, so gravity set the sign; the intruders
+    start from the gas profile (Lambda = 0)."""
+    sy = slab_checks.GRAVITY_PAIR[k]
+    r = simulate(slab_checks.strong_gravity(k, "fast", seed=61 + k, start=0.0), progress=False)
+    sign = math.copysign(1.0, r.gamma - sy["M"])
+    assert abs(r.gamma - sy["M"]) > 5 * r.gamma_err
+    assert r.gstar < -1.0
+    assert sign * r.Lambda > 3.5 * r.Lambda_err
+    assert sign * _theory(sy, 2, gstar=0.0) < 0
+    assert sign * r.Lambda_theory["2"] > 0

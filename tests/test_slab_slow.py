@@ -6,11 +6,16 @@
     approximation gives 1.025), so the higher orders are a +2.5 % correction. The DSMC's own
     cell-size error is ~ (32/225)(dz/lambda)^2 (Alexander, Garcia & Alder 1998), 0.6 % at
     dz = lambda/5 (cold side), the time-step error ~0.1 % at c dt/lambda = 0.1.
-(3) Elastic binary tracer, no thermostat: Lambda against the elastic limit of granseg at its
-    highest Sonine order (2).
-(5) Linear response: halving d ln T (walls 0.8/0.3 -> sqrt) leaves Lambda unchanged.
-(6) Gravity at phi = 0, |g*| ~ 2: the sign of Lambda follows gamma - M (elastic, gamma = 1,
-    M = 1/2 and 2, omega = 1), as (7.1) and the theory's Lambda at that g* say.
+(3) Elastic light tracer, no thermostat, from two starting profiles either side of the
+    answer (Lambda_start = 0 and 2 Lambda[6]): both end at the converged Sonine value (order 6,
+    the classical rigid-sphere tracer value), with errors small enough to exclude the second
+    Sonine by > 5 sigma.
+(5) Linear response: halving d ln T/dz leaves that Lambda unchanged, at half the error bound
+    of the default test.
+(6) Gravity at phi = 0, g* ~ -1.7: sign(Lambda) = sign(gamma - M) by > 5 sigma, with the
+    measured Lambda within 3.5 sigma + 10 % of the second Sonine's at the bulk-mean g* (the
+    10 %: g* varies along the slab, so the fit and the mean-g* theory weigh it differently).
+Scenes: granseg.dsmc.slab_checks, budget "long" (what python -m tools.slab_checks stores).
 """
 import math
 
@@ -18,6 +23,7 @@ import pytest
 
 import granseg
 from granseg.dsmc import simulate
+from granseg.dsmc import slab_checks
 
 pytestmark = pytest.mark.slow
 
@@ -48,40 +54,51 @@ def test_fourier_conductivity_is_chapman_enskog():
     assert abs(r.q_wall_bottom / r.q_planes - 1) < 0.02
 
 
-def _lambda(system, budget, **kw):
-    """A relaxed Lambda; the intruders start from the second Sonine's profile, and the
-    first-vs-last-third test (status 'measured') shows the start is forgotten."""
-    guess = float(granseg.thermal_diffusion_factor(d=3, phi=0.0, order=2, **system))
-    r = simulate(slab("binary", system, budget, start=round(guess, 4), **kw), progress=False)
-    assert r.Lambda_status == "measured", r.Lambda_status
-    return r
+def _theory(system, order, gstar=0.0):
+    return float(granseg.thermal_diffusion_factor(d=3, phi=0.0, gstar=gstar, order=order,
+                                                  **system))
 
 
-def test_elastic_binary_thermal_diffusion_factor():
-    r = _lambda({"M": 8.0, "omega": 2.0, "alpha": 1.0},
-                {"particles": 20000, "intruders": 20000, "equilibration": 300.0,
-                 "duration": 250.0, "seed": 43})
-    theory = granseg.thermal_diffusion_factor(d=3, M=8.0, omega=2.0, phi=0.0, alpha=1.0, order=2)
-    assert r.Lambda_err < 0.05
-    assert abs(r.Lambda - theory) < 3.5 * r.Lambda_err
+def _tracer(seed, start, walls=slab_checks.WALLS):
+    return simulate(slab_checks.elastic_tracer("long", seed=seed, start=start, walls=walls),
+                    progress=False)
+
+
+def test_elastic_tracer_lambda_from_both_sides():
+    """Lambda of the last third (300/nu, after ~20 relaxation times) of the runs started at
+    0 and at 2 Lambda[6]: each within 3.5 sigma of Lambda[6], the two within 3.5 combined
+    sigma of each other, sigma < 0.008; the second Sonine > 5 sigma away."""
+    sy = slab_checks.LIGHT_TRACER
+    conv, lam2 = _theory(sy, slab_checks.CONVERGED_ORDER), _theory(sy, 2)
+    runs = [_tracer(8301, 0.0), _tracer(8302, round(2 * conv, 4))]
+    for r in runs:
+        assert r.Lambda_last_err < 0.008
+        assert abs(r.Lambda_last - conv) < 3.5 * r.Lambda_last_err
+        assert abs(r.Lambda_last - lam2) > 5.0 * r.Lambda_last_err
+    a, b = runs
+    assert abs(a.Lambda_last - b.Lambda_last) < 3.5 * math.hypot(a.Lambda_last_err,
+                                                                 b.Lambda_last_err)
 
 
 def test_halving_the_gradient_leaves_lambda_unchanged():
-    sy = {"M": 2.0, "omega": 1.0, "alpha": 1.0}
-    b = {"particles": 20000, "intruders": 20000, "equilibration": 300.0, "duration": 250.0}
-    full = _lambda(sy, {**b, "seed": 45})
-    half = _lambda(sy, {**b, "seed": 46},
-                   walls={"T_bottom": 0.8, "T_top": math.sqrt(0.8 * 0.3)})
+    """Last thirds of the full- and half-gradient runs (both started at 0): agree within 3.5
+    combined sigma, sigma_combined < 0.015."""
+    full = _tracer(8301, 0.0)
+    half = _tracer(8303, 0.0, walls=slab_checks.HALF_WALLS)
+    err = math.hypot(full.Lambda_last_err, half.Lambda_last_err)
+    assert err < 0.015
+    assert abs(full.Lambda_last - half.Lambda_last) < 3.5 * err
     assert half.dlnT == pytest.approx(full.dlnT / 2, rel=0.1)
-    assert abs(full.Lambda - half.Lambda) < 3.5 * math.hypot(full.Lambda_err, half.Lambda_err)
 
 
-def test_strong_gravity_sign_follows_gamma_minus_M():
-    b = {"particles": 20000, "intruders": 20000, "equilibration": 200.0, "duration": 150.0}
-    for M, sign in ((0.5, +1), (2.0, -1)):
-        r = simulate(slab(f"grav{M}", {"M": M, "omega": 1.0, "alpha": 1.0}, {**b, "seed": 47},
-                          g=0.1), progress=False)
-        assert r.gstar < -1.0
-        assert math.copysign(1, 1.0 - M) == sign  # gamma = 1
-        assert sign * r.Lambda > 3.0 * r.Lambda_err
-        assert sign * r.Lambda_theory["2"] > 0
+@pytest.mark.parametrize("k", [0, 1])
+def test_strong_gravity_sign_follows_gamma_minus_M(k):
+    sy = slab_checks.GRAVITY_PAIR[k]
+    r = simulate(slab_checks.strong_gravity(k, "long", seed=8304 + k, start=0.0),
+                 progress=False)
+    sign = math.copysign(1.0, r.gamma - sy["M"])
+    assert r.gstar < -1.0
+    assert sign * r.Lambda > 5.0 * r.Lambda_err
+    assert sign * _theory(sy, 2) < 0
+    lam2 = r.Lambda_theory["2"]
+    assert abs(r.Lambda - lam2) < 3.5 * r.Lambda_err + 0.1 * abs(lam2)

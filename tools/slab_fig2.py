@@ -2,6 +2,7 @@
 
     python -m tools.slab_fig2 [--budget fast|long] [--runs DIR] [--data DIR] [--resume]
                               [--alphas 0.7,0.7 [0.5,0.9]] [--omegas 0.7,1.3,...] [--gravity]
+                              [--length 50] [--time-factor 1]
 
 d = 3, phi = 0, M = omega^3 (equal material density), sigma0/sigma = omega in
 {0.7, 1.3, 1.6, 2, 3, 4}. Each point is a slab between diffuse walls (T_bottom = 0.8,
@@ -11,6 +12,8 @@ balancing the measured cooling; Lambda from the fit of ln(n0/n) against ln T in 
 strengths, from which tools/slab_diffusion gets D* and D^T* with D0* of the homogeneous
 DSMC. Results (long budget) go to granseg/data/slab_fig2.{csv,json} after
 every point (scenes and seeds included), resumable; the fast budget writes under --runs only.
+Rows of earlier invocations are kept (a point re-run in a longer slab, --length, or for longer,
+--time-factor, is a new row beside the old one; the figure shows the longest run of a point).
 """
 from __future__ import annotations
 
@@ -36,7 +39,8 @@ GRAVITY_OMEGAS = (1.6,)  # --gravity-omegas 1.6,3 for the heavy point too
 COLUMNS = ("alpha", "alpha0", "omega", "M", "g", "gstar", "gstar_err", "Lambda", "Lambda_err",
            "status", "Lambda_first", "Lambda_first_err", "Lambda_last", "Lambda_last_err",
            "curvature", "curvature_err", "Lambda_sonine1", "Lambda_sonine2", "gamma", "gamma_err", "gamma_theory",
-           "dlnT", "lambda_grad_max", "bulk_lo", "bulk_hi", "seed", "wall_time")
+           "dlnT", "lambda_grad_max", "bulk_lo", "bulk_hi", "length", "duration", "seed",
+           "wall_time")
 
 
 def row_of(sc: dict, r) -> dict:
@@ -50,7 +54,9 @@ def row_of(sc: dict, r) -> dict:
             "Lambda_sonine1": r.Lambda_theory.get("1"), "Lambda_sonine2": r.Lambda_theory.get("2"),
             "gamma": r.gamma, "gamma_err": r.gamma_err, "gamma_theory": r.gamma_theory,
             "dlnT": r.dlnT, "lambda_grad_max": r.lambda_grad_max, "bulk_lo": r.bulk[0],
-            "bulk_hi": r.bulk[1], "seed": sc["budget"]["seed"], "wall_time": r.wall_time}
+            "bulk_hi": r.bulk[1], "length": sc["geometry"]["length"],
+            "duration": sc["budget"]["duration"], "seed": sc["budget"]["seed"],
+            "wall_time": r.wall_time}
 
 
 def write(rows: list[dict], scenes: list[dict], data: Path, stem: str) -> None:
@@ -59,11 +65,25 @@ def write(rows: list[dict], scenes: list[dict], data: Path, stem: str) -> None:
         w = csv.DictWriter(fh, COLUMNS)
         w.writeheader()
         for r in rows:
-            w.writerow({k: ("" if r[k] is None else r[k]) for k in COLUMNS})
+            w.writerow({k: ("" if r.get(k) is None else r[k]) for k in COLUMNS})
     (data / f"{stem}.csv.tmp").replace(data / f"{stem}.csv")
     (data / f"{stem}.json.tmp").write_text(json.dumps({"points": rows, "scenes": scenes},
                                                       indent=1, sort_keys=True))
     (data / f"{stem}.json.tmp").replace(data / f"{stem}.json")
+
+
+def _key(sc: dict) -> str:
+    """A point's identity: its scene up to the seed (a stored point is not re-run)."""
+    return json.dumps({**sc, "budget": {k: v for k, v in sc["budget"].items() if k != "seed"}},
+                      sort_keys=True)
+
+
+def _ordered(pairs) -> tuple[list[dict], list[dict]]:
+    """(rows, scenes) sorted by (alpha, alpha0, g, omega, length, duration)."""
+    pairs = sorted(pairs, key=lambda sr: tuple(sr[1].get(k) or 0.0 for k in (
+        "alpha", "alpha0", "g", "omega")) + (sr[0]["geometry"]["length"],
+                                              sr[0]["budget"]["duration"]))
+    return [r for _, r in pairs], [s for s, _ in pairs]
 
 
 def main(argv=None) -> int:
@@ -80,6 +100,10 @@ def main(argv=None) -> int:
     ap.add_argument("--gravity-omegas", default=",".join(f"{w:g}" for w in GRAVITY_OMEGAS))
     ap.add_argument("--gravity-g", default=",".join(f"{g:g}" for g in GRAVITY[1:]),
                     help="the field strengths of the gravity series")
+    ap.add_argument("--length", type=float, default=50.0,
+                    help="slab length in mean free paths (heavy intruders: longer)")
+    ap.add_argument("--time-factor", type=float, default=1.0,
+                    help="multiplies the equilibration and the production time")
     args = ap.parse_args(argv)
     omegas = [float(x) for x in args.omegas.split(",")]
     pts = []
@@ -95,30 +119,35 @@ def main(argv=None) -> int:
     old = {}
     if args.budget == "long" and (data / f"{stem}.json").exists():
         prev = json.loads((data / f"{stem}.json").read_text())
-        old = {json.dumps(s, sort_keys=True): r for s, r in zip(prev["scenes"], prev["points"])}
-    rows, scenes = [], []
-    for i, (w, a, a0, g) in enumerate(pts):
-        seed = seed_for(a, a0, i) + int(round(1000 * g))  # distinct streams per field
-        sc = scene_for(w, a, a0, g, args.budget, seed)
-        key = json.dumps(sc, sort_keys=True)
+        for sc, r in zip(prev["scenes"], prev["points"]):
+            r.setdefault("length", sc["geometry"]["length"])
+            r.setdefault("duration", sc["budget"]["duration"])
+            old[_key(sc)] = (sc, r)
+    mine = set()
+    for w, a, a0, g in pts:
+        # distinct streams per point, field and slab size
+        i = OMEGAS.index(w) if w in OMEGAS else len(OMEGAS) + int(round(10 * w))
+        seed = (seed_for(a, a0, i) + int(round(1000 * g))
+                + (0 if (args.length, args.time_factor) == (50.0, 1.0)
+                   else 50 + int(args.length) + 10_000 * int(round(args.time_factor))))
+        sc = scene_for(w, a, a0, g, args.budget, seed, args.length, args.time_factor)
+        key = _key(sc)
+        mine.add(key)
         if key in old:
-            rows.append(old[key])
-            scenes.append(sc)
             continue
         t0 = time.time()
         r = simulate(sc, out=args.runs, resume=args.resume, progress=True)
         row = row_of(sc, r)
-        rows.append(row)
-        scenes.append(sc)
+        old[key] = (sc, row)
         print(f"omega={w:g} alpha={a:g},{a0:g} g={g:g}: Lambda = {r.Lambda:.4f} ± "
               f"{r.Lambda_err:.4f} ({r.Lambda_status}); theory 1: {row['Lambda_sonine1']}, "
               f"2: {row['Lambda_sonine2']}; gamma = {r.gamma:.4f} ± {r.gamma_err:.4f} "
               f"(theory {r.gamma_theory:.4f}); g* = {r.gstar:.3f}; {time.time() - t0:.0f} s",
               flush=True)
         if args.budget == "long":
-            write(rows, scenes, data, stem)
+            write(*_ordered(old.values()), data, stem)
     if args.budget != "long":
-        write(rows, scenes, Path(args.runs), stem)
+        write(*_ordered(v for k, v in old.items() if k in mine), Path(args.runs), stem)
     return 0
 
 

@@ -253,6 +253,9 @@ class SlabResult:
     Lambda_first_err: float = math.nan
     Lambda_last: float = math.nan
     Lambda_last_err: float = math.nan
+    #: Lambda of each production batch alone (its relaxation trace: a start that is not yet
+    #: forgotten shows as a drift; the batches are budget.batches equal parts of the run)
+    Lambda_trace: list[float] = field(default_factory=list)
     Lambda_theory: dict[str, float] = field(default_factory=dict)
     phi_bulk: float = 0.0  # solid fraction at the bulk's mean density (theory evaluated there)
     T: float = math.nan  # density-weighted mean over the bulk (periodic: the whole box)
@@ -563,6 +566,8 @@ def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabS
     res.gstar = float(gst(pooled))
     res.gstar_err = _blocked_error(gst, *batches, su)
     P, Tl, An = batches
+    res.Lambda_trace = [float(lin(cell_profiles(su, P[i], Tl[i], An[i, 0], An[i, 1]))[0])
+                        for i in range(P.shape[0])]
     k3 = P.shape[0] // 3
     if k3 >= 2:
         parts = []

@@ -37,27 +37,38 @@ GSTAR_PER_G = -30.0
 
 
 def scene_for(omega: float, alpha: float, alpha0: float, g: float, budget: str,
-              seed: int) -> dict:
+              seed: int, length: float = 50.0, time_factor: float = 1.0) -> dict:
     """One fig2 point in the slab. The intruders start (half-way through the equilibration)
     from n0 ~ n T^(-Lambda[2]), the second Sonine's Lambda at the expected g*: heavy intruders relax
     diffusively over ~50-150/nu, so a start near the answer shortens the equilibration; the
-    production run's first-vs-last-third test reports a point as not relaxed otherwise."""
+    production run's first-vs-last-third test reports a point as not relaxed otherwise.
+
+    length (mean free paths, 5 cells each) and time_factor (multiplies the equilibration and
+    the production) size the slab for heavy intruders, whose relaxation length and time are
+    longer than the gas's; at the defaults the scene is the shipped long/fast one."""
     guess = round(float(thermal_diffusion_factor(
         d=3, M=omega ** 3, omega=omega, phi=0.0, alpha=alpha, alpha0=alpha0,
-        gstar=GSTAR_PER_G * g, order=2)), 4)
+        gstar=GSTAR_PER_G * g * 50.0 / length, order=2)), 4)
+    b = dict(BUDGETS[budget])
+    tag = ""
+    if length != 50.0 or time_factor != 1.0:
+        b["equilibration"] *= time_factor
+        b["duration"] *= time_factor
+        tag = f"_L{length:g}_t{time_factor:g}"
     return {
-        "name": f"slab_fig2_a{alpha:g}_a0{alpha0:g}_w{omega:g}_g{g:g}_{budget}",
+        "name": f"slab_fig2_a{alpha:g}_a0{alpha0:g}_w{omega:g}_g{g:g}_{budget}{tag}",
         "description": "d=3, phi=0, M=omega^3: Lambda (1) in a slab with local energy balance",
         "system": {"d": 3, "M": omega ** 3, "omega": omega, "phi": 0.0, "alpha": alpha,
                    "alpha0": alpha0},
         "effects": {"thermostat": True, "dense": False},
         "observables": {"gamma": True},
-        "geometry": {"kind": "slab", "length": 50.0, "cells": 250, "bulk_margin": 5.0,
+        "geometry": {"kind": "slab", "length": length, "cells": int(round(5 * length)),
+                     "bulk_margin": 5.0,
                      "intruder_margin": 3.0, "intruder_start_lambda": guess},
         "walls": {"T_bottom": 0.8, "T_top": 0.25},
         "field": {"g": g},
         "budget": {"dt": 0.025, "sample_every": 0.25, "seed": seed, "checkpoint_every": 60.0,
-                   **BUDGETS[budget]},
+                   **b},
     }
 
 

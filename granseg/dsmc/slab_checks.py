@@ -1,0 +1,93 @@
+"""Scenes of the slab DSMC's physics checks 3, 5 and 6 (docs/DSMC.md, "Checks of the slab").
+
+Shared by the default tests (budget "fast", tests/test_slab_physics.py), the slow tests
+(budget "long", tests/test_slab_slow.py) and ``python -m tools.slab_checks``, which stores the
+long runs in granseg/data/slab_checks.{csv,json}.
+
+* **Check 3** (elastic binary, no thermostat): a light, small tracer, sigma0/sigma = 1/2,
+  m0/m = 1/8, alpha = alpha0 = 1. Chosen because it relaxes fast (its diffusion coefficient
+  is ~4x the gas's self-diffusion, so the intruder profile settles over ~15/nu in this slab,
+  against ~100/nu and more for heavy intruders) and because the Sonine series converges
+  slowly there: the second Sonine's Lambda (-0.377) lies 16 % from the converged value
+  (order 6: -0.4484, order 5: -0.4458; remainder beyond order 6 ~0.002 from the geometric
+  decrease of the increments), so the simulation can tell them apart.
+* **Check 5** (linear response): the same tracer with the wall temperature ratio 4 -> 2
+  (T_top = 0.25 -> 0.5 at T_bottom = 1): d ln T/dz halves in the same slab.
+* **Check 6** (phi = 0, large |g*|): omega = 1, alpha = alpha0 = 0.7 with the local
+  thermostat, M = 1/2 (gamma - M = +0.27) and M = 2 (gamma - M = -0.54), at g* ~ -1.7. At
+  g* = 0 both points have the opposite sign (the second Sonine gives -0.15 and +0.08): the
+  sign measured under gravity comes from the gravity term of (4), whose sign is that of
+  gamma - M ((7.1)). The intruders start from the gas profile (Lambda = 0). A shorter slab
+  (20 mean free paths) relaxes faster; linear response in the gradient is not at issue in a
+  sign test at |Lambda| ~ 0.5.
+
+Slab: L = 30 mean free paths in 150 cells (dz = lambda_ref/5, <= lambda/3 up to n = 5/3 n_ref,
+the density at the cold wall), walls 1.0/0.25, dt = 0.02/nu (~lambda/(10 c) at the cold wall).
+"""
+from __future__ import annotations
+
+from typing import Any
+
+#: Check 3 and 5: the light small elastic tracer.
+LIGHT_TRACER = {"M": 0.125, "omega": 0.5, "alpha": 1.0, "alpha0": 1.0}
+WALLS = (1.0, 0.25)
+#: The same T_bottom with half the log temperature ratio: ln(1/0.5) = ln(1/0.25)/2.
+HALF_WALLS = (1.0, 0.5)
+#: Check 6: the pair either side of gamma = M, and the field strength (g* ~ -1.7 in the
+#: shorter gravity slab, GRAVITY_LENGTH mean free paths).
+GRAVITY_PAIR = ({"M": 0.5, "omega": 1.0, "alpha": 0.7, "alpha0": 0.7},
+                {"M": 2.0, "omega": 1.0, "alpha": 0.7, "alpha0": 0.7})
+GRAVITY_G = 0.22
+GRAVITY_LENGTH = 20.0
+#: The Sonine order taken as converged (the increments from 4 to 5 to 6 decrease
+#: geometrically by ~0.45, so the remainder beyond 6 is ~0.002 for the light tracer).
+CONVERGED_ORDER = 6
+
+BUDGETS: dict[str, dict[str, Any]] = {
+    # ~18 CPU-s per run on a free core. (The gas's density noise dominates the error of
+    # Lambda: at equal cost 16000 + 16000 gives half the error of 8000 + 24000.)
+    "fast": {"particles": 16000, "intruders": 16000, "equilibration": 30.0, "duration": 150.0,
+             "batches": 32},
+    # ~2 CPU-min per run. The intruders are redistributed at 10/nu, so the production shows
+    # their relaxation from the start (traced batch by batch); Lambda is read from its last
+    # third (300/nu, > 10 relaxation times after the start)
+    "long": {"particles": 16000, "intruders": 16000, "equilibration": 20.0, "duration": 900.0,
+             "batches": 30},
+}
+GRAVITY_BUDGETS: dict[str, dict[str, Any]] = {
+    "fast": {"particles": 6000, "intruders": 6000, "equilibration": 50.0, "duration": 50.0,
+             "batches": 16},
+    "long": {"particles": 16000, "intruders": 16000, "equilibration": 100.0, "duration": 300.0,
+             "batches": 32},
+}
+
+
+def slab_scene(name: str, system: dict[str, float], budget: dict[str, Any], *, seed: int,
+               walls: tuple[float, float] = WALLS, g: float = 0.0, thermostat: bool = False,
+               start: float = 0.0, length: float = 30.0, cells: int = 150) -> dict[str, Any]:
+    """A d = 3, phi = 0 slab scene with tracer intruders (dict form of a scene)."""
+    return {"name": name, "system": {"d": 3, "phi": 0.0, **system},
+            "effects": {"thermostat": thermostat, "dense": False},
+            "observables": {"gamma": True},
+            "geometry": {"kind": "slab", "length": length, "cells": cells,
+                         "intruder_start_lambda": start},
+            "walls": {"T_bottom": walls[0], "T_top": walls[1]}, "field": {"g": g},
+            "budget": {"dt": 0.02, "sample_every": 0.2, "checkpoint_every": 60.0, "seed": seed,
+                       **budget}}
+
+
+def elastic_tracer(budget: str, *, seed: int, start: float,
+                   walls: tuple[float, float] = WALLS) -> dict[str, Any]:
+    """Check 3 (walls = WALLS) and check 5 (walls = HALF_WALLS); start: the Lambda of the
+    intruders' starting profile n0 ~ n T^(-start)."""
+    tag = "half" if walls == HALF_WALLS else "full"
+    return slab_scene(f"check3_tracer_{tag}_start{start:g}_{budget}", LIGHT_TRACER,
+                      BUDGETS[budget], seed=seed, walls=walls, start=start)
+
+
+def strong_gravity(k: int, budget: str, *, seed: int, start: float) -> dict[str, Any]:
+    """Check 6: point k of GRAVITY_PAIR under g = GRAVITY_G with the local thermostat."""
+    sy = GRAVITY_PAIR[k]
+    return slab_scene(f"check6_gravity_M{sy['M']:g}_{budget}", sy, GRAVITY_BUDGETS[budget],
+                      seed=seed, g=GRAVITY_G, thermostat=True, start=start,
+                      length=GRAVITY_LENGTH, cells=int(5 * GRAVITY_LENGTH))
