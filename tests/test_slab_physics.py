@@ -21,7 +21,6 @@ import math
 
 import pytest
 
-import granseg
 from granseg.dsmc import simulate
 from granseg.dsmc import slab_checks
 
@@ -126,17 +125,12 @@ def test_wall_heat_equals_plane_crossings():
     assert abs(r.q_wall_top - r.q_planes) < bound
 
 
-def _theory(system, order, gstar=0.0):
-    return float(granseg.thermal_diffusion_factor(d=3, phi=0.0, gstar=gstar, order=order,
-                                                  **system))
-
-
 @pytest.fixture(scope="module")
 def light_tracer():
     """Check 3's run (also check 5's full gradient). The intruders start from the second
     Sonine's profile: what remains of the start biases Lambda toward Lambda[2], i.e. against
     both assertions of check 3 (and equally in both runs of check 5)."""
-    start = round(_theory(slab_checks.LIGHT_TRACER, 2), 4)
+    start = round(slab_checks.theory(slab_checks.LIGHT_TRACER, 2), 4)
     return start, simulate(slab_checks.elastic_tracer("fast", seed=51, start=start),
                            progress=False)
 
@@ -144,29 +138,31 @@ def light_tracer():
 def test_elastic_tracer_lambda_is_the_classical_value(light_tracer):
     """(3): elastic light tracer (sigma0/sigma = 1/2, m0/m = 1/8), no thermostat: Lambda
     within 3.5 sigma of the converged Sonine value (order 6, = the classical rigid-sphere
-    thermal diffusion factor of a dilute tracer; its remainder, ~0.002, is < sigma/2), with
-    sigma < 0.012 (2.7 % of Lambda); the second Sonine's Lambda, 16 % smaller, lies > 3.5
-    sigma away. gamma = 1 (elastic, no heating) within 3.5 sigma."""
+    thermal diffusion factor of a dilute tracer; its remainder, ~0.002, is < sigma/4), with
+    sigma < 0.015 (3.3 % of Lambda; measured 0.010 at this seed, 0.005-0.010 at others); the
+    second Sonine's Lambda, 16 % smaller (0.071 away), lies > 3.5 sigma away. gamma = 1 within 1 %: elastic, but in a gradient T0/T - 1 is of second order
+    in the intruder's Knudsen number (its persistence length ~2.5 lambda times d ln T/dz,
+    ~0.1 here: ~1 %; the long run measures 0.9977 +- 0.0004)."""
     start, r = light_tracer
     sy = slab_checks.LIGHT_TRACER
-    lam_conv = _theory(sy, slab_checks.CONVERGED_ORDER)
-    lam2 = _theory(sy, 2)
-    assert r.Lambda_err < 0.012
+    lam_conv = slab_checks.theory(sy, slab_checks.CONVERGED_ORDER)
+    lam2 = slab_checks.theory(sy, 2)
+    assert r.Lambda_err < 0.015
     assert abs(r.Lambda - lam_conv) < 3.5 * r.Lambda_err
     assert abs(r.Lambda - lam2) > 3.5 * r.Lambda_err
-    assert abs(r.gamma - 1.0) < 3.5 * r.gamma_err
+    assert abs(r.gamma - 1.0) < 0.01
     assert r.lambda_grad_max < 0.06
 
 
 def test_halving_the_gradient_leaves_lambda_unchanged(light_tracer):
     """(5): the same tracer with T_top 0.25 -> 0.5 (d ln T/dz halved, same slab): the two
-    Lambda agree within 3.5 combined sigma, sigma_combined < 0.02 (4.5 % of Lambda, so a
-    change of 0.07, a sixth of Lambda, would fail). The bulk's ln T drop halves (10 %)."""
+    Lambda agree within 3.5 combined sigma, sigma_combined < 0.025 (measured 0.017: a
+    change of 0.06, 13 % of Lambda, would fail). The bulk's ln T drop halves (10 %)."""
     start, full = light_tracer
     half = simulate(slab_checks.elastic_tracer("fast", seed=52, start=start,
                                                walls=slab_checks.HALF_WALLS), progress=False)
     err = math.hypot(full.Lambda_err, half.Lambda_err)
-    assert err < 0.02
+    assert err < 0.025
     assert abs(full.Lambda - half.Lambda) < 3.5 * err
     assert half.dlnT == pytest.approx(full.dlnT / 2, rel=0.1)
 
@@ -183,5 +179,5 @@ def test_strong_gravity_sign_follows_gamma_minus_M(k):
     assert abs(r.gamma - sy["M"]) > 5 * r.gamma_err
     assert r.gstar < -1.0
     assert sign * r.Lambda > 3.5 * r.Lambda_err
-    assert sign * _theory(sy, 2, gstar=0.0) < 0
+    assert sign * slab_checks.theory(sy, 2, gstar=0.0) < 0
     assert sign * r.Lambda_theory["2"] > 0

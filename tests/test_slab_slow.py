@@ -21,7 +21,6 @@ import math
 
 import pytest
 
-import granseg
 from granseg.dsmc import simulate
 from granseg.dsmc import slab_checks
 
@@ -54,11 +53,6 @@ def test_fourier_conductivity_is_chapman_enskog():
     assert abs(r.q_wall_bottom / r.q_planes - 1) < 0.02
 
 
-def _theory(system, order, gstar=0.0):
-    return float(granseg.thermal_diffusion_factor(d=3, phi=0.0, gstar=gstar, order=order,
-                                                  **system))
-
-
 def _tracer(seed, start, walls=slab_checks.WALLS):
     return simulate(slab_checks.elastic_tracer("long", seed=seed, start=start, walls=walls),
                     progress=False)
@@ -69,7 +63,8 @@ def test_elastic_tracer_lambda_from_both_sides():
     0 and at 2 Lambda[6]: each within 3.5 sigma of Lambda[6], the two within 3.5 combined
     sigma of each other, sigma < 0.008; the second Sonine > 5 sigma away."""
     sy = slab_checks.LIGHT_TRACER
-    conv, lam2 = _theory(sy, slab_checks.CONVERGED_ORDER), _theory(sy, 2)
+    conv = slab_checks.theory(sy, slab_checks.CONVERGED_ORDER)
+    lam2 = slab_checks.theory(sy, 2)
     runs = [_tracer(8301, 0.0), _tracer(8302, round(2 * conv, 4))]
     for r in runs:
         assert r.Lambda_last_err < 0.008
@@ -99,6 +94,6 @@ def test_strong_gravity_sign_follows_gamma_minus_M(k):
     sign = math.copysign(1.0, r.gamma - sy["M"])
     assert r.gstar < -1.0
     assert sign * r.Lambda > 5.0 * r.Lambda_err
-    assert sign * _theory(sy, 2) < 0
+    assert sign * slab_checks.theory(sy, 2) < 0
     lam2 = r.Lambda_theory["2"]
     assert abs(r.Lambda - lam2) < 3.5 * r.Lambda_err + 0.1 * abs(lam2)

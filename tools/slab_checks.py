@@ -25,7 +25,6 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-import granseg  # noqa: E402
 from granseg.dsmc import simulate  # noqa: E402
 from granseg.dsmc import slab_checks as sc  # noqa: E402
 
@@ -36,14 +35,8 @@ COLUMNS = ("check", "name", "M", "omega", "alpha", "alpha0", "T_bottom", "T_top"
            "Lambda_sonine2", "Lambda_sonine6", "seed", "wall_time")
 
 
-def theory(system: dict, gstar: float, order: int) -> float:
-    return float(granseg.thermal_diffusion_factor(
-        d=3, M=system["M"], omega=system["omega"], phi=0.0, alpha=system["alpha"],
-        alpha0=system["alpha0"], gstar=gstar, order=order))
-
-
 def scenes(budget: str) -> list[tuple[str, dict]]:
-    lam6 = theory(sc.LIGHT_TRACER, 0.0, sc.CONVERGED_ORDER)
+    lam6 = sc.theory(sc.LIGHT_TRACER, sc.CONVERGED_ORDER)
     out = [("3", sc.elastic_tracer(budget, seed=8301, start=0.0)),
            ("3", sc.elastic_tracer(budget, seed=8302, start=round(2 * lam6, 4))),
            ("5", sc.elastic_tracer(budget, seed=8303, start=0.0, walls=sc.HALF_WALLS))]
@@ -66,8 +59,8 @@ def row_of(check: str, scene: dict, r) -> dict:
             "gstar_err": r.gstar_err, "gamma": r.gamma, "gamma_err": r.gamma_err,
             "gamma_theory": r.gamma_theory, "dlnT": r.dlnT,
             "lambda_grad_max": r.lambda_grad_max, "bulk_lo": r.bulk[0], "bulk_hi": r.bulk[1],
-            "Lambda_sonine2": theory(sy, g, 2),
-            "Lambda_sonine6": theory(sy, g, sc.CONVERGED_ORDER),
+            "Lambda_sonine2": sc.theory(sy, 2, g),
+            "Lambda_sonine6": sc.theory(sy, sc.CONVERGED_ORDER, g),
             "seed": scene["budget"]["seed"], "wall_time": r.wall_time,
             "Lambda_trace": r.Lambda_trace}
 

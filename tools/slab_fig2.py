@@ -78,6 +78,19 @@ def _key(sc: dict) -> str:
                       sort_keys=True)
 
 
+def _stored(data: Path, stem: str) -> dict[str, tuple[dict, dict]]:
+    """The stored (scene, row) pairs by _key (empty without a file)."""
+    if not (data / f"{stem}.json").exists():
+        return {}
+    prev = json.loads((data / f"{stem}.json").read_text())
+    out = {}
+    for sc, r in zip(prev["scenes"], prev["points"]):
+        r.setdefault("length", sc["geometry"]["length"])
+        r.setdefault("duration", sc["budget"]["duration"])
+        out[_key(sc)] = (sc, r)
+    return out
+
+
 def _ordered(pairs) -> tuple[list[dict], list[dict]]:
     """(rows, scenes) sorted by (alpha, alpha0, g, omega, length, duration)."""
     pairs = sorted(pairs, key=lambda sr: tuple(sr[1].get(k) or 0.0 for k in (
@@ -116,13 +129,7 @@ def main(argv=None) -> int:
                 pts.append((w, a, a0, g))
     stem = "slab_fig2_gravity" if args.gravity else "slab_fig2"
     data = Path(args.data)
-    old = {}
-    if args.budget == "long" and (data / f"{stem}.json").exists():
-        prev = json.loads((data / f"{stem}.json").read_text())
-        for sc, r in zip(prev["scenes"], prev["points"]):
-            r.setdefault("length", sc["geometry"]["length"])
-            r.setdefault("duration", sc["budget"]["duration"])
-            old[_key(sc)] = (sc, r)
+    old = _stored(data, stem) if args.budget == "long" else {}
     mine = set()
     for w, a, a0, g in pts:
         # distinct streams per point, field and slab size
@@ -144,7 +151,8 @@ def main(argv=None) -> int:
               f"2: {row['Lambda_sonine2']}; gamma = {r.gamma:.4f} ± {r.gamma_err:.4f} "
               f"(theory {r.gamma_theory:.4f}); g* = {r.gstar:.3f}; {time.time() - t0:.0f} s",
               flush=True)
-        if args.budget == "long":
+        if args.budget == "long":  # merge with rows another invocation stored meanwhile
+            old = {**_stored(data, stem), **old}
             write(*_ordered(old.values()), data, stem)
     if args.budget != "long":
         write(*_ordered(v for k, v in old.items() if k in mine), Path(args.runs), stem)

@@ -21,12 +21,14 @@ long runs in granseg/data/slab_checks.{csv,json}.
   (20 mean free paths) relaxes faster; linear response in the gradient is not at issue in a
   sign test at |Lambda| ~ 0.5.
 
-Slab: L = 30 mean free paths in 150 cells (dz = lambda_ref/5, <= lambda/3 up to n = 5/3 n_ref,
-the density at the cold wall), walls 1.0/0.25, dt = 0.02/nu (~lambda/(10 c) at the cold wall).
+Slab: L = 30 mean free paths in 150 cells (dz = lambda_ref/5: <= lambda/3 in the bulk, where
+n <= 5/3, and lambda/2.4 in the cold wall's cell, n = 2.06), walls 1.0/0.25, dt = 0.02/nu.
 """
 from __future__ import annotations
 
 from typing import Any
+
+from .. import thermal_diffusion_factor
 
 #: Check 3 and 5: the light small elastic tracer.
 LIGHT_TRACER = {"M": 0.125, "omega": 0.5, "alpha": 1.0, "alpha0": 1.0}
@@ -91,3 +93,8 @@ def strong_gravity(k: int, budget: str, *, seed: int, start: float) -> dict[str,
     return slab_scene(f"check6_gravity_M{sy['M']:g}_{budget}", sy, GRAVITY_BUDGETS[budget],
                       seed=seed, g=GRAVITY_G, thermostat=True, start=start,
                       length=GRAVITY_LENGTH, cells=int(5 * GRAVITY_LENGTH))
+
+
+def theory(system: dict[str, float], order: int, gstar: float = 0.0) -> float:
+    """The theory's Lambda at a check's state point (d = 3, phi = 0)."""
+    return float(thermal_diffusion_factor(d=3, phi=0.0, gstar=gstar, order=order, **system))

@@ -77,13 +77,23 @@ def seed_for(alpha: float, alpha0: float, index: int) -> int:
 
 
 def stored_points() -> list[dict]:
-    """Rows of granseg/data/slab_fig2.csv (empty if absent)."""
+    """Rows of granseg/data/slab_fig2.csv (empty if absent), one per (alpha, alpha0, omega):
+    where a point was re-run in a longer slab or for longer, the longest run (largest
+    length, then duration) stands for it; the others stay in the file."""
     path = resources.files("granseg") / "data" / "slab_fig2.csv"
     if not path.is_file():
         return []
     with path.open() as fh:
-        return [{k: (v if k == "status" else (float(v) if v else np.nan)) for k, v in r.items()}
+        rows = [{k: (v if k == "status" else (float(v) if v else np.nan)) for k, v in r.items()}
                 for r in csv.DictReader(fh)]
+    best: dict[tuple, dict] = {}
+    for r in rows:
+        key = (r["alpha"], r["alpha0"], r["omega"])
+        size = (r.get("length", 50.0), r.get("duration", 250.0))
+        if key not in best or size > (best[key].get("length", 50.0),
+                                      best[key].get("duration", 250.0)):
+            best[key] = r
+    return list(best.values())
 
 
 def fast_points(progress=None) -> list[dict]:
