@@ -2,7 +2,7 @@
 
 d = 3, phi = 0, g* = 0, M = omega^3, (alpha, alpha0) = (0.7, 0.7) (and (0.5, 0.9) where
 data exist): DSMC points with one-standard-error bars over the first and second Sonine
-curves. Budget "paper": the stored long runs (budget "long" of the tool) (granseg/data/slab_fig2.csv, made by
+curves and the converged series (order 6). Budget "paper": the stored long runs (budget "long" of the tool) (granseg/data/slab_fig2.csv, made by
 ``python -m tools.slab_fig2``); budget "fast": the same points re-run with 6000 + 6000
 particles and shorter runs (a few minutes in all; errors ~3x larger), drawn beside the
 stored ones. Points the simulator reports as not measured (not relaxed, curved profile)
@@ -115,12 +115,13 @@ def build_fig2_dsmc(out: Path, budget: str = "fast", progress=None) -> FigureRes
     styles = {CASES[0]: "-", CASES[1]: "--"}
     colors = {CASES[0]: "C0", CASES[1]: "C3"}
     series = []
-    for order in (1, 2):
+    names = {1: SONINE1, 2: SONINE2, 6: "Sonine order 6 (converged)"}
+    colors_th = {1: "0.6", 2: "k", 6: "C2"}
+    for order in (1, 2, 6):
         for (a, a0), (w, lam) in lambda_curves(order).items():
-            name = SONINE2 if order == 2 else SONINE1
-            series.append(Series(f"{name}, alpha = {a:g}, alpha0 = {a0:g}", w, lam,
-                                 style=dict(color="k" if order == 2 else "0.6",
-                                            lw=1.0 if order == 2 else 0.8, ls=styles[(a, a0)])))
+            series.append(Series(f"{names[order]}, alpha = {a:g}, alpha0 = {a0:g}", w, lam,
+                                 style=dict(color=colors_th[order],
+                                            lw=0.8 if order == 1 else 1.0, ls=styles[(a, a0)])))
     check_budget(budget)
     sets = [("DSMC long run (stored)", stored_points())]
     if budget == "fast":
@@ -148,15 +149,17 @@ def build_fig2_dsmc(out: Path, budget: str = "fast", progress=None) -> FigureRes
                         res.numbers[f"{label} omega={r['omega']:g} alpha={case[0]:g}"] = (
                             float(r["Lambda"]), float(r["Lambda_err"]))
     long = [r for r in sets[0][1] if r["status"] == "measured"]
-    res.key = ("; ".join(f"omega {r['omega']:g}: {r['Lambda']:+.3f} ± {r['Lambda_err']:.3f}"
-                         for r in long) or "no stored DSMC points")
+    res.key = ("; ".join(f"alpha {r['alpha']:g}/{r['alpha0']:g} omega {r['omega']:g}: "
+                         f"{r['Lambda']:+.3f} ± {r['Lambda_err']:.3f}"
+                         for r in sorted(long, key=lambda r: (-r["alpha"], r["omega"])))
+               or "no stored DSMC points")
     fig, (ax,) = agg_figure()
     for s in series:
         draw(ax, s)
     ax.axhline(0.0, color="0.85", lw=0.6, zorder=0)
     ax.set(xlabel=r"$\sigma_0/\sigma$", ylabel=r"$\Lambda$",
            title=r"fig2 with DSMC: $\phi = 0$, $g^* = 0$, $m_0/m = (\sigma_0/\sigma)^3$")
-    ax.legend(frameon=False, fontsize=6)
+    ax.legend(frameon=False, fontsize=6, loc="lower right")
     note_missing(fig, res.missing)
     if res.missing:
         res.status = "partial"
