@@ -162,7 +162,7 @@ def main(argv=None) -> int:
     prev_d0 = {(r["omega"], r["alpha"], r["alpha0"]): (r, sc)
                for r, sc in zip(prev["rows"], prev["homogeneous_scenes"])}
     rows, scenes = dict(prev_rows), {k: v[1] for k, v in prev_d0.items()}
-    for i, ((w, a, a0), ps) in enumerate(sorted(groups.items())):
+    for (w, a, a0), ps in sorted(groups.items()):
         zero = [q for q in ps if q[0]["g"] == 0]
         grav = [q for q in ps if q[0]["g"] > 0]
         if not zero or len({q[0]["g"] for q in grav}) < 1 or len(ps) < 2:
@@ -194,7 +194,7 @@ def main(argv=None) -> int:
             r0 = prev_d0[(w, a, a0)][0]
             D0, D0e, gam_h = r0["D0_star"], r0["D0_star_err"], r0["gamma_homogeneous"]
         else:
-            scenes[(w, a, a0)] = d0_scene(w, a, a0, 9100 + i)
+            scenes[(w, a, a0)] = d0_scene(w, a, a0, 9100 + int(round(100 * w)))
             h = simulate(scenes[(w, a, a0)], out=args.runs, resume=True, progress=True)
             D0, D0e, gam_h = h.D0_star, h.D0_star_err, h.gamma
         # D* = -D0 (1 + s), D^T* = D0 (Lambda_0 - s), errors from cov(lam0, s) and D0
