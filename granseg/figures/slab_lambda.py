@@ -159,7 +159,7 @@ def build_fig2_dsmc(out: Path, budget: str = "fast", progress=None) -> FigureRes
     ax.axhline(0.0, color="0.85", lw=0.6, zorder=0)
     ax.set(xlabel=r"$\sigma_0/\sigma$", ylabel=r"$\Lambda$",
            title=r"fig2 with DSMC: $\phi = 0$, $g^* = 0$, $m_0/m = (\sigma_0/\sigma)^3$")
-    ax.legend(frameon=False, fontsize=6, loc="lower right")
+    ax.legend(frameon=False, fontsize=5, loc="lower right")
     note_missing(fig, res.missing)
     if res.missing:
         res.status = "partial"
