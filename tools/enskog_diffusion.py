@@ -45,7 +45,7 @@ EQUILIBRATION = {0.1: 240.0, 0.2: 360.0}
 #: Production (1/nu) in 40 batches: with 4000 tracers Lambda fluctuates by ~0.11 over
 #: windows of 50/nu (the slowest mode's shot noise, correlated over ~tau), so a point needs
 #: ~10 tau for |error| ~ 0.04, and the re-blocked jackknife's last level (10 blocks of 40/nu
-#: ~ tau) then estimates that error (docs/FINDINGS.md F-XX3, F-XX4).
+#: ~ tau) then estimates that error (docs/FINDINGS.md F19, F18).
 PRODUCTION = 400.0
 ORDERS = (1, 2, 4)
 

@@ -1,5 +1,5 @@
 """A tracer in a stratified elastic Enskog gas at rest: its measured profile against the
-equilibrium of the Enskog-Lorentz equation the slab simulates (docs/FINDINGS.md F-XX2).
+equilibrium of the Enskog-Lorentz equation the slab simulates (docs/FINDINGS.md F17).
 
     python -m tools.enskog_tracer_equilibrium [--phi 0.1] [--g 0.3] [--omega 2] [--M 1]
                                               [--contact0 0.5|consistent] [--length 10]

@@ -2,7 +2,7 @@
 
 d = 3, phi = 0, g* = 0, M = omega^3, (alpha, alpha0) = (0.7, 0.7) (and (0.5, 0.9) where
 data exist): DSMC points with one-standard-error bars over the first and second Sonine
-curves. Budget "paper": the stored long runs (budget "long" of the tool) (granseg/data/slab_fig2.csv, made by
+curves and the converged series (order 6). Budget "paper": the stored long runs (budget "long" of the tool) (granseg/data/slab_fig2.csv, made by
 ``python -m tools.slab_fig2``); budget "fast": the same points re-run with 6000 + 6000
 particles and shorter runs (a few minutes in all; errors ~3x larger), drawn beside the
 stored ones. Points the simulator reports as not measured (not relaxed, curved profile)
@@ -37,27 +37,38 @@ GSTAR_PER_G = -30.0
 
 
 def scene_for(omega: float, alpha: float, alpha0: float, g: float, budget: str,
-              seed: int) -> dict:
+              seed: int, length: float = 50.0, time_factor: float = 1.0) -> dict:
     """One fig2 point in the slab. The intruders start (half-way through the equilibration)
     from n0 ~ n T^(-Lambda[2]), the second Sonine's Lambda at the expected g*: heavy intruders relax
     diffusively over ~50-150/nu, so a start near the answer shortens the equilibration; the
-    production run's first-vs-last-third test reports a point as not relaxed otherwise."""
+    production run's first-vs-last-third test reports a point as not relaxed otherwise.
+
+    length (mean free paths, 5 cells each) and time_factor (multiplies the equilibration and
+    the production) size the slab for heavy intruders, whose relaxation length and time are
+    longer than the gas's; at the defaults the scene is the shipped long/fast one."""
     guess = round(float(thermal_diffusion_factor(
         d=3, M=omega ** 3, omega=omega, phi=0.0, alpha=alpha, alpha0=alpha0,
-        gstar=GSTAR_PER_G * g, order=2)), 4)
+        gstar=GSTAR_PER_G * g * 50.0 / length, order=2)), 4)
+    b = dict(BUDGETS[budget])
+    tag = ""
+    if length != 50.0 or time_factor != 1.0:
+        b["equilibration"] *= time_factor
+        b["duration"] *= time_factor
+        tag = f"_L{length:g}_t{time_factor:g}"
     return {
-        "name": f"slab_fig2_a{alpha:g}_a0{alpha0:g}_w{omega:g}_g{g:g}_{budget}",
+        "name": f"slab_fig2_a{alpha:g}_a0{alpha0:g}_w{omega:g}_g{g:g}_{budget}{tag}",
         "description": "d=3, phi=0, M=omega^3: Lambda (1) in a slab with local energy balance",
         "system": {"d": 3, "M": omega ** 3, "omega": omega, "phi": 0.0, "alpha": alpha,
                    "alpha0": alpha0},
         "effects": {"thermostat": True, "dense": False},
         "observables": {"gamma": True},
-        "geometry": {"kind": "slab", "length": 50.0, "cells": 250, "bulk_margin": 5.0,
+        "geometry": {"kind": "slab", "length": length, "cells": int(round(5 * length)),
+                     "bulk_margin": 5.0,
                      "intruder_margin": 3.0, "intruder_start_lambda": guess},
         "walls": {"T_bottom": 0.8, "T_top": 0.25},
         "field": {"g": g},
         "budget": {"dt": 0.025, "sample_every": 0.25, "seed": seed, "checkpoint_every": 60.0,
-                   **BUDGETS[budget]},
+                   **b},
     }
 
 
@@ -66,13 +77,23 @@ def seed_for(alpha: float, alpha0: float, index: int) -> int:
 
 
 def stored_points() -> list[dict]:
-    """Rows of granseg/data/slab_fig2.csv (empty if absent)."""
+    """Rows of granseg/data/slab_fig2.csv (empty if absent), one per (alpha, alpha0, omega):
+    where a point was re-run in a longer slab or for longer, the longest run (largest
+    length, then duration) stands for it; the others stay in the file."""
     path = resources.files("granseg") / "data" / "slab_fig2.csv"
     if not path.is_file():
         return []
     with path.open() as fh:
-        return [{k: (v if k == "status" else (float(v) if v else np.nan)) for k, v in r.items()}
+        rows = [{k: (v if k == "status" else (float(v) if v else np.nan)) for k, v in r.items()}
                 for r in csv.DictReader(fh)]
+    best: dict[tuple, dict] = {}
+    for r in rows:
+        key = (r["alpha"], r["alpha0"], r["omega"])
+        size = (r.get("length", 50.0), r.get("duration", 250.0))
+        if key not in best or size > (best[key].get("length", 50.0),
+                                      best[key].get("duration", 250.0)):
+            best[key] = r
+    return list(best.values())
 
 
 def fast_points(progress=None) -> list[dict]:
@@ -94,12 +115,13 @@ def build_fig2_dsmc(out: Path, budget: str = "fast", progress=None) -> FigureRes
     styles = {CASES[0]: "-", CASES[1]: "--"}
     colors = {CASES[0]: "C0", CASES[1]: "C3"}
     series = []
-    for order in (1, 2):
+    names = {1: SONINE1, 2: SONINE2, 6: "Sonine order 6 (converged)"}
+    colors_th = {1: "0.6", 2: "k", 6: "C2"}
+    for order in (1, 2, 6):
         for (a, a0), (w, lam) in lambda_curves(order).items():
-            name = SONINE2 if order == 2 else SONINE1
-            series.append(Series(f"{name}, alpha = {a:g}, alpha0 = {a0:g}", w, lam,
-                                 style=dict(color="k" if order == 2 else "0.6",
-                                            lw=1.0 if order == 2 else 0.8, ls=styles[(a, a0)])))
+            series.append(Series(f"{names[order]}, alpha = {a:g}, alpha0 = {a0:g}", w, lam,
+                                 style=dict(color=colors_th[order],
+                                            lw=0.8 if order == 1 else 1.0, ls=styles[(a, a0)])))
     check_budget(budget)
     sets = [("DSMC long run (stored)", stored_points())]
     if budget == "fast":
@@ -127,15 +149,17 @@ def build_fig2_dsmc(out: Path, budget: str = "fast", progress=None) -> FigureRes
                         res.numbers[f"{label} omega={r['omega']:g} alpha={case[0]:g}"] = (
                             float(r["Lambda"]), float(r["Lambda_err"]))
     long = [r for r in sets[0][1] if r["status"] == "measured"]
-    res.key = ("; ".join(f"omega {r['omega']:g}: {r['Lambda']:+.3f} ± {r['Lambda_err']:.3f}"
-                         for r in long) or "no stored DSMC points")
+    res.key = ("; ".join(f"alpha {r['alpha']:g}/{r['alpha0']:g} omega {r['omega']:g}: "
+                         f"{r['Lambda']:+.3f} ± {r['Lambda_err']:.3f}"
+                         for r in sorted(long, key=lambda r: (-r["alpha"], r["omega"])))
+               or "no stored DSMC points")
     fig, (ax,) = agg_figure()
     for s in series:
         draw(ax, s)
     ax.axhline(0.0, color="0.85", lw=0.6, zorder=0)
     ax.set(xlabel=r"$\sigma_0/\sigma$", ylabel=r"$\Lambda$",
            title=r"fig2 with DSMC: $\phi = 0$, $g^* = 0$, $m_0/m = (\sigma_0/\sigma)^3$")
-    ax.legend(frameon=False, fontsize=6)
+    ax.legend(frameon=False, fontsize=5, loc="lower right")
     note_missing(fig, res.missing)
     if res.missing:
         res.status = "partial"
