@@ -52,7 +52,7 @@ def _run_kernel(sc, n_steps):
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
     k = load(spec)
-    k.advance(n_steps, 0, st["gas"], st["intr"], su.gas_bounds, su.intr_bounds, st["rng"],
+    k.advance(n_steps, 0, st["gas"], st["intr"], st["gb"], su.intr_bounds, st["rng"],
               st["carry"], st["counts"], su.params)
     return st
 

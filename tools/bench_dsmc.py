@@ -1,6 +1,7 @@
 """Benchmark: DSMC throughput, kernel vs NumPy baseline, and scaling with N and threads.
 
     python -m tools.bench_dsmc [--particles N] [--seconds S] [--sizes N1,N2,...] [--no-compile]
+                               [--scaling-only]
 
 1. For each scene (the paper's heated dense point with D0 observed, the same for gamma
    only, and an elastic free gas without thermostat) the kernel and the vectorized-NumPy
@@ -10,9 +11,12 @@
    --sizes (per species) for the old kernel (one group: candidates drawn from the whole
    gas, one thread) and the new one (cache-sized candidate groups, regrouped every block),
    on one thread and on two; whole blocks are timed (regroup, advance, sync, drift
-   removal, sample). Printed: the rates, new(N)/new(smallest N) per core, and the
-   speed-up from 1 to 2 threads.
-3. The JIT compile time of the kernel, cold (empty GRANSEG_CACHE) and cached.
+   removal, sample). Printed: the rates, new(N)/new(smallest N) per core, the
+   speed-up from 1 to 2 threads, and the wall time of each phase of a block at the
+   largest N on 1 and 2 threads.
+3. Hardware references: a STREAM-like copy (memory bandwidth) and a register-only loop
+   on 1 and 2 threads -- what two cores of the machine can give.
+4. The JIT compile time of the kernel, cold (empty GRANSEG_CACHE) and cached.
 """
 from __future__ import annotations
 
@@ -23,6 +27,9 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+import numpy as np
+from numba import njit, prange
 
 from granseg.dsmc.kernels import load, spec_for
 from granseg.dsmc.layout import COUNTS
@@ -62,7 +69,7 @@ def kernel_rate(scene: dict, seconds: float) -> float:
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
     k = load(spec)
-    args = lambda: (st["gas"], st["intr"], su.gas_bounds, su.intr_bounds,  # noqa: E731
+    args = lambda: (st["gas"], st["intr"], st["gb"], su.intr_bounds,  # noqa: E731
                     st["rng"], st["carry"], st["counts"], su.params)
     with use_threads(1):
         step = k.advance(400, 0, *args())  # compile/warm up, reach the majorants
@@ -77,21 +84,25 @@ def kernel_rate(scene: dict, seconds: float) -> float:
 TS_KEYS = (*TS_SCALARS, "msd")
 
 
-def block_rate(scene: dict, threads: int, seconds: float) -> tuple[float, float]:
-    """(collisions per wall-second, per CPU-second) of whole blocks on `threads` threads."""
+def block_rate(scene: dict, threads: int, seconds: float,
+               clock: "dict[str, float] | None" = None) -> tuple[float, float]:
+    """(collisions per wall-second, per CPU-second) of whole blocks on `threads` threads;
+    clock, if given, receives the wall seconds per block of each phase (run.run_block)."""
     sc = load_scene(scene)
     su, spec = setup(sc), spec_for(sc)
     st = initial_state(sc, su)
-    k, work = load(spec), Workspace(st["gas"])
+    k, work = load(spec), Workspace(st["gas"], su)
     sampler, ts = Sampler(sc, su, spec, st["intr"].shape[0]), {k: [] for k in TS_KEYS}
     with use_threads(threads):
         run_block(k, st, su, spec, work, sampler, ts)  # warm-up (and compile)
         c0, w0, p0 = _collisions(st), time.perf_counter(), time.process_time()
-        blocks = 0
+        blocks, laps = 0, {}
         while blocks < 2 or time.perf_counter() - w0 < seconds:
-            run_block(k, st, su, spec, work, sampler, ts)
+            run_block(k, st, su, spec, work, sampler, ts, laps)
             blocks += 1
         wall, cpu = time.perf_counter() - w0, time.process_time() - p0
+    if clock is not None:
+        clock.update({ph: v / blocks for ph, v in laps.items()}, block=wall / blocks)
     c = _collisions(st) - c0
     return c / wall, c / cpu
 
@@ -100,6 +111,9 @@ def scaling_scene(n: int, group_size: int) -> dict:
     return {"system": {"d": 3, "M": 2.0, "omega": 2.0, "phi": 0.2, "alpha": 0.8},
             "observables": {"D0": True},
             "budget": {"particles": n, "intruders": n, "group_size": group_size}}
+
+
+PHASES = ("regroup", "advance", "sync", "observe", "python", "block")
 
 
 def scaling(sizes: list[int], seconds: float) -> None:
@@ -112,15 +126,69 @@ def scaling(sizes: list[int], seconds: float) -> None:
     print(f"{'N per species':>13s} {'old, 1 thread':>22s} {'new, 1 thread':>22s} "
           f"{'new, 2 threads':>22s} {'new/old':>8s} {'1->2 thr':>8s}")
     ref = None
+    laps = {1: {}, 2: {}}
     for n in sizes:
         old = block_rate(scaling_scene(n, 0), 1, seconds)
-        new1 = block_rate(scaling_scene(n, S), 1, seconds)
-        new2 = block_rate(scaling_scene(n, S), 2, seconds)
+        new1 = block_rate(scaling_scene(n, S), 1, seconds, laps[1])
+        new2 = block_rate(scaling_scene(n, S), 2, seconds, laps[2])
         ref = ref or new1[0]
         cell = lambda r, t: f"{r[0] / t:9.3g} ({r[1]:9.3g})"  # noqa: E731
         print(f"{n:13d} {cell(old, 1):>22s} {cell(new1, 1):>22s} {cell(new2, 2):>22s} "
               f"{new1[0] / old[0]:8.2f} {new2[0] / new1[0]:8.2f}", flush=True)
     print(f"# new, 1 thread, at N = {sizes[-1]}: {new1[0] / ref:.0%} of its rate at N = {sizes[0]}")
+    print(f"# phases of a block at N = {sizes[-1]} (wall ms per block; python = the rest of "
+          "run_block)")
+    print(f"{'threads':>8s} " + " ".join(f"{ph:>9s}" for ph in PHASES))
+    for t in (1, 2):
+        print(f"{t:8d} " + " ".join(f"{1e3 * laps[t].get(ph, 0.0):9.1f}" for ph in PHASES))
+    print(f"{'1->2 thr':>8s} " + " ".join(
+        f"{laps[1][ph] / laps[2][ph]:9.2f}" if laps[2].get(ph) else f"{'':9s}" for ph in PHASES))
+
+
+@njit(parallel=True)
+def _copy(dst, src, chunks):  # pragma: no cover - numba
+    n = src.size
+    for c in prange(chunks):
+        for i in range(c * n // chunks, (c + 1) * n // chunks):
+            dst[i] = src[i]
+
+
+@njit(parallel=True)
+def _registers(n_iter, lanes):  # pragma: no cover - numba
+    out = np.zeros(lanes)
+    for lane in prange(lanes):
+        x = np.uint64(lane + 1)
+        acc = 0.0
+        for _ in range(n_iter):  # xorshift64 and a float add: registers only
+            x ^= x << np.uint64(13)
+            x ^= x >> np.uint64(7)
+            x ^= x << np.uint64(17)
+            acc += float(x >> np.uint64(11)) * 1e-16
+        out[lane] = acc
+    return out
+
+
+def hardware_references(seconds: float) -> None:
+    """What two cores of this machine give: a STREAM-like copy (memory bandwidth) and a
+    register-only loop (no memory traffic), on 1 and 2 threads."""
+    n = 20_000_000  # 160 MB per array: far beyond L3
+    src, dst = np.ones(n), np.zeros(n)
+    _copy(dst, src, 64), _registers(10, 2)  # compile
+    print("\n# hardware references (1 and 2 threads)")
+    res = {}
+    for t in (1, 2):
+        with use_threads(t):
+            reps, w0 = 0, time.perf_counter()
+            while reps < 3 or time.perf_counter() - w0 < seconds:
+                _copy(dst, src, 64)
+                reps += 1
+            copy = 2 * src.nbytes * reps / (time.perf_counter() - w0) / 1e9
+            w0 = time.perf_counter()
+            _registers(200_000_000, 2)  # the same work (two lanes) on t threads
+            res[t] = (copy, time.perf_counter() - w0)
+    print(f"copy (read + write): {res[1][0]:.1f} GB/s on 1 thread, {res[2][0]:.1f} GB/s on 2 "
+          f"({res[2][0] / res[1][0]:.2f}x)")
+    print(f"register-only loop: speed-up 1 -> 2 threads {res[1][1] / res[2][1]:.2f}x")
 
 
 def slab_rate(n: int, seconds: float, raw: dict | None = None) -> float:
@@ -190,37 +258,42 @@ def main(argv=None) -> int:
     ap.add_argument("--sizes", default="20000,200000,2000000",
                     help="particle numbers per species for the scaling table (comma-separated)")
     ap.add_argument("--no-compile", action="store_true")
+    ap.add_argument("--scaling-only", action="store_true",
+                    help="only the scaling table, its phases and the hardware references")
     args = ap.parse_args(argv)
     try:
         load_avg = os.getloadavg()[0]
     except OSError:
         load_avg = float("nan")
-    print(f"# DSMC throughput, one core, {args.particles} particles per species, "
-          f"dt = 2.5e-4/nu; load average at start {load_avg:.2f} on {os.cpu_count()} cores")
-    print("# rates are collisions per CPU-second of this process (robust to other load)")
-    print(f"{'scene':55s} {'kernel coll/s':>14s} {'numpy coll/s':>13s} {'ratio':>7s}")
-    for name, sc in scenes(args.particles).items():
-        k = kernel_rate(sc, args.seconds)
-        b = baseline_rate(sc, args.seconds)
-        print(f"{name:55s} {k:14.3g} {b:13.3g} {k / b:7.0f}", flush=True)
-    hom = {"system": {"d": 3, "M": 1.6 ** 3, "omega": 1.6, "phi": 0.0, "alpha": 0.7},
-           "effects": {"dense": False}, "budget": {"particles": args.particles,
-                                                   "intruders": args.particles}}
-    h = kernel_rate(hom, args.seconds)
-    sl = slab_rate(args.particles, args.seconds)
-    print(f"{'homogeneous kernel, dilute, omega = 1.6, M = omega^3':55s} {h:14.3g}")
-    print(f"{'slab kernel, same point (dt = 0.025/nu, 250 cells)':55s} {sl:14.3g} "
-          f"{'':13s} {sl / h:7.2f} (slab / homogeneous)")
-    from granseg.figures.enskog_fig3 import scene_for as enskog_scene
-    dense = {"system": {"d": 3, "M": 2.5, "omega": 2.0, "phi": 0.1, "alpha": 0.8},
-             "budget": {"particles": args.particles, "intruders": args.particles}}
-    hd = kernel_rate(dense, args.seconds)
-    es = slab_rate(args.particles, args.seconds, enskog_scene(2.0, 2.5, "long", 0))
-    print(f"{'homogeneous kernel, Enskog, phi = 0.1, omega = 2, M = 2.5':55s} {hd:14.3g}")
-    print(f"{'Enskog slab kernel, same point (fig3 scene, 120 cells)':55s} {es:14.3g} "
-          f"{'':13s} {es / hd:7.2f} (Enskog slab / homogeneous)")
+    print(f"# load average at start {load_avg:.2f} on {os.cpu_count()} cores")
+    if not args.scaling_only:
+        print(f"# DSMC throughput, one core, {args.particles} particles per species, "
+              "dt = 2.5e-4/nu")
+        print("# rates are collisions per CPU-second of this process (robust to other load)")
+        print(f"{'scene':55s} {'kernel coll/s':>14s} {'numpy coll/s':>13s} {'ratio':>7s}")
+        for name, sc in scenes(args.particles).items():
+            k = kernel_rate(sc, args.seconds)
+            b = baseline_rate(sc, args.seconds)
+            print(f"{name:55s} {k:14.3g} {b:13.3g} {k / b:7.0f}", flush=True)
+        hom = {"system": {"d": 3, "M": 1.6 ** 3, "omega": 1.6, "phi": 0.0, "alpha": 0.7},
+               "effects": {"dense": False}, "budget": {"particles": args.particles,
+                                                       "intruders": args.particles}}
+        h = kernel_rate(hom, args.seconds)
+        sl = slab_rate(args.particles, args.seconds)
+        print(f"{'homogeneous kernel, dilute, omega = 1.6, M = omega^3':55s} {h:14.3g}")
+        print(f"{'slab kernel, same point (dt = 0.025/nu, 250 cells)':55s} {sl:14.3g} "
+              f"{'':13s} {sl / h:7.2f} (slab / homogeneous)")
+        from granseg.figures.enskog_fig3 import scene_for as enskog_scene
+        dense = {"system": {"d": 3, "M": 2.5, "omega": 2.0, "phi": 0.1, "alpha": 0.8},
+                 "budget": {"particles": args.particles, "intruders": args.particles}}
+        hd = kernel_rate(dense, args.seconds)
+        es = slab_rate(args.particles, args.seconds, enskog_scene(2.0, 2.5, "long", 0))
+        print(f"{'homogeneous kernel, Enskog, phi = 0.1, omega = 2, M = 2.5':55s} {hd:14.3g}")
+        print(f"{'Enskog slab kernel, same point (fig3 scene, 120 cells)':55s} {es:14.3g} "
+              f"{'':13s} {es / hd:7.2f} (Enskog slab / homogeneous)")
     scaling([int(x) for x in args.sizes.split(",")], args.seconds)
-    if not args.no_compile:
+    hardware_references(args.seconds)
+    if not (args.no_compile or args.scaling_only):
         (cw, cc), (hw, hc) = compile_times()
         print(f"JIT (import + render + compile + tiny run): cold cache {cw:.1f} s wall / "
               f"{cc:.1f} s CPU; cached {hw:.1f} s wall / {hc:.1f} s CPU")

@@ -11,8 +11,9 @@ is one edit here; nothing else counts positions.
                   majorants, tallies); shape (groups, CARRY.width)
     counts        per group: integer tallies (candidates, collisions, majorant
                   exceedances, repeated collisions); shape (groups, COUNTS.width)
-    rng           per group one xoshiro256** state, plus the regrouping stream last:
-                  shape (groups + 1, 4)
+    rng           per group one xoshiro256** state, then one per regrouping chunk:
+                  shape (groups + chunks, 4) (granseg.dsmc.setup.regroup_chunks)
+    gb            the gas groups' row boundaries (their sizes change at every regrouping)
 
 ``clock`` is the step up to which a row's lazy thermostat kicks (and, for intruders,
 streaming) are realized, stored as float64 (exact below 2^53); ``bridge`` is an intruder's

@@ -59,7 +59,7 @@ def write_progress(files: RunFiles, st: dict[str, np.ndarray], arrs: dict[str, n
                    scene_dict: dict[str, Any], su: Setup) -> None:
     """Checkpoint (state + every sample) and the time series as CSV."""
     checkpoint.save(files.checkpoint, {**st, **{f"ts_{k}": v for k, v in arrs.items()}},
-                    scene_dict)
+                    scene_dict, checkpoint.FORMAT_HOMOGENEOUS)
     buf = io.StringIO()
     w = csv.writer(buf)
     w.writerow(CSV_COLUMNS)

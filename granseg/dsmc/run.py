@@ -4,12 +4,13 @@ Units (docs/DSMC.md): m = sigma = 1 and n sigma^(d-1) = 1; the thermostat's targ
 temperature is T* = 1/2, so that nu = n sigma^(d-1) sqrt(2T/m) = 1 there and times
 (dt, durations) are in units of 1/nu. Reductions use the *measured* steady T.
 
-Each block: ``regroup`` (every ``budget.regroup_every``: the gas rows shuffled among the
-candidate groups), ``advance`` (collisions, lazy thermostat kicks and streaming, the groups
-in parallel), ``sync_all`` (realize pending kicks/streaming), ``observe`` (removal of the
-gas mean velocity from both species, the moments of one sample). The thermostat's kicks do not conserve momentum, so the total gas momentum
-would random-walk (Var u = xi^2 t/N per component) and show up as heat in T and drift in
-the MSD; subtracting the gas mean velocity u from all velocities is a Galilean shift that
+Each block: ``regroup`` (every ``budget.regroup_every``: every gas row sent to a random
+candidate group), ``advance`` (collisions, lazy thermostat kicks and streaming, the groups
+in parallel), ``sync_all`` (realize pending kicks/streaming; the groups' velocity sums),
+``observe`` (removal of the gas mean velocity from both species, the moments of one
+sample). The thermostat's kicks do not conserve momentum, so the total gas momentum would
+random-walk (Var u = xi^2 t/N per component) and show up as heat in T and drift in the
+MSD; subtracting the gas mean velocity u from all velocities is a Galilean shift that
 leaves every relative velocity, hence the collision process, unchanged.
 """
 from __future__ import annotations
@@ -65,14 +66,14 @@ def _run(sc: Scene, su: Setup, spec: KernelSpec, kern, out, resume: bool, progre
     files = None if out is None else RunFiles.for_scene(out, sc)
     scene_dict = sc.to_dict()
     if resume and files and files.checkpoint.exists():
-        st = checkpoint.load(files.checkpoint, scene_dict)
+        st = checkpoint.load(files.checkpoint, scene_dict, checkpoint.FORMAT_HOMOGENEOUS)
         ts = {k[3:]: list(st.pop(k)) for k in list(st) if k.startswith("ts_")}
     else:
         st = initial_state(sc, su)
         ts = {k: [] for k in (*TS_SCALARS, "msd")}
     total = su.n_equil + su.n_prod
     sampler = Sampler(sc, su, spec, st["intr"].shape[0])
-    work = Workspace(st["gas"])
+    work = Workspace(st["gas"], su)
     last_ckpt = time.perf_counter()
     ran = 0
     bar = progress_bar(sc, total, int(st["block"])) if progress else None
@@ -109,32 +110,54 @@ def progress_bar(sc: Scene, total: int, initial: int):
 
 
 class Workspace:
-    """Scratch arrays of the regrouping (not part of the state: rebuilt on resume)."""
+    """Scratch arrays of a block (not part of the state: rebuilt on resume)."""
 
-    def __init__(self, gas: np.ndarray) -> None:
+    def __init__(self, gas: np.ndarray, su: Setup) -> None:
         self.buf = np.empty_like(gas)
-        self.perm = np.empty(gas.shape[0], np.int64)
+        self.dest = np.empty(gas.shape[0], np.int32)
+        self.cnt = np.empty((su.chunks, su.groups), np.int64)
+        self.vsum = np.empty((su.groups, su.d))  # the groups' gas velocity sums
+
+
+def _lap(clock: "dict[str, float] | None", phase: str, t0: float) -> float:
+    """Add the wall time since t0 to clock[phase] (when timing); the time now."""
+    if clock is None:
+        return 0.0
+    now = time.perf_counter()
+    clock[phase] = clock.get(phase, 0.0) + now - t0
+    return now
 
 
 def run_block(kern, st: dict[str, np.ndarray], su: Setup, spec: KernelSpec, work: Workspace,
-              sampler: "Sampler | None", ts: dict[str, list] | None) -> None:
-    """One block: regroup (when due), advance, synchronize, remove the drift, sample."""
+              sampler: "Sampler | None", ts: dict[str, list] | None,
+              clock: "dict[str, float] | None" = None) -> None:
+    """One block: regroup (when due), advance, synchronize, remove the drift, sample.
+
+    clock: if given, the wall seconds of each phase (regroup, advance, sync, observe and
+    the Python rest) are added to it (tools/bench_dsmc)."""
+    t = time.perf_counter() if clock is not None else 0.0
     blk = int(st["block"])
     prod = blk - su.n_equil
     if su.groups > 1 and blk % su.blocks_per_regroup == 0:
-        kern.regroup(st["gas"], work.buf, work.perm, st["rng"][-1])
+        kern.regroup(st["gas"], work.buf, st["gb"], work.dest, work.cnt, st["rng"][su.groups:])
+        t = _lap(clock, "regroup", t)
         st["gas"], work.buf = work.buf, st["gas"]
         c = st["carry"]  # every group's majorant must bound every new pair
         c[:, CARRY.gmax] = c[:, CARRY.gmax].max()
         c[:, CARRY.gmax0] = c[:, CARRY.gmax0].max()
     if spec.positions and prod >= 0 and prod % su.blocks_per_segment == 0:
         positions(st, su.d)[:] = 0.0  # new MSD time origin
-    gb, ib = su.gas_bounds, su.intr_bounds
+    gb, ib = st["gb"], su.intr_bounds
+    t = _lap(clock, "python", t)
     step = kern.advance(su.steps_per_block, int(st["step"]), st["gas"], st["intr"], gb, ib,
                         st["rng"], st["carry"], st["counts"], su.params)
-    kern.sync_all(step, st["gas"], st["intr"], gb, ib, st["rng"], su.params)
+    t = _lap(clock, "advance", t)
+    kern.sync_all(step, st["gas"], st["intr"], gb, ib, st["rng"], su.params, work.vsum)
+    t = _lap(clock, "sync", t)
     st["step"] = np.int64(step)
-    moments, msd = kern.observe(st["gas"], st["intr"], gb, ib, sampler.K if sampler else 1)
+    moments, msd = kern.observe(st["gas"], st["intr"], gb, ib, work.vsum,
+                                sampler.K if sampler else 1)
+    t = _lap(clock, "observe", t)
     if sampler is not None:
         sampler.record(ts, st, step * su.dt, moments, msd)
         if not spec.thermostat:  # free cooling: let the majorants follow the cooling
@@ -145,6 +168,7 @@ def run_block(kern, st: dict[str, np.ndarray], su: Setup, spec: KernelSpec, work
                 c[:, CARRY.gmax0] = np.minimum(c[:, CARRY.gmax0],
                                                GMAX_SIGMAS * math.sqrt(T + T0 / su.M))
     st["block"] = np.int64(blk + 1)
+    _lap(clock, "python", t)
 
 
 class Sampler:

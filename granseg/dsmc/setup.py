@@ -35,6 +35,31 @@ def group_bounds(n: int, n_groups: int) -> np.ndarray:
 MIN_GROUPS, MIN_GROUP_SIZE = 8, 1024
 
 
+#: The regrouping draws the new groups in at most this many fixed chunks of rows (one
+#: stream each, in parallel): enough to share among the threads, and few enough that the
+#: per-(chunk, group) counts stay small and each chunk writes long runs into every group.
+REGROUP_CHUNKS = 64
+
+
+def regroup_chunks(groups: int) -> int:
+    """Chunks (and streams) of the regrouping: none for one group."""
+    return min(groups, REGROUP_CHUNKS) if groups > 1 else 0
+
+
+def pair_rate_factors(particles: int, groups: int) -> tuple[float, float]:
+    """(gas-gas, intruder-gas) factors on the candidate rates that make the grouped pair
+    rates those of global selection exactly (docs/DSMC.md, "Candidate groups"): with every
+    gas particle in a uniformly random one of G groups, a pair shares a group with
+    probability 1/G and then meets at rate 1/(S - 1), S - 2 ~ Binomial(N - 2, 1/G), whose
+    mean is (1 - (1 - 1/G)^(N-1)) G/(N - 1); for an intruder, (1 - (1 - 1/G)^N) G/N. The
+    factors are 1/(1 - (1 - 1/G)^(N-1)) and 1/(1 - (1 - 1/G)^N): 1 for one group, and
+    1 + e^(-N/G) or less, i.e. 1 to rounding for groups of >= 40."""
+    if groups == 1:
+        return 1.0, 1.0
+    lg = math.log1p(-1.0 / groups)
+    return -1.0 / math.expm1((particles - 1) * lg), -1.0 / math.expm1(particles * lg)
+
+
 def n_groups(particles: int, group_size: int) -> int:
     """Number of candidate groups: particles / group_size rounded, at least MIN_GROUPS of
     >= MIN_GROUP_SIZE particles when the gas allows it, and >= 2 particles per group;
@@ -62,12 +87,17 @@ class Setup:
     blocks_per_segment: int
     blocks_per_regroup: int
     gamma_guess: float
-    gas_bounds: np.ndarray  # gas group g: rows gas_bounds[g]:gas_bounds[g+1]
-    intr_bounds: np.ndarray  # its intruders: rows intr_bounds[g]:intr_bounds[g+1]
+    gas_bounds: np.ndarray  # initial gas groups (equal sizes; the state's "gb" after that)
+    intr_bounds: np.ndarray  # intruders of group g: rows intr_bounds[g]:intr_bounds[g+1]
 
     @property
     def groups(self) -> int:
         return self.gas_bounds.size - 1
+
+    @property
+    def chunks(self) -> int:
+        """Chunks of the regrouping (their streams follow the groups' in ``rng``)."""
+        return regroup_chunks(self.groups)
 
     @property
     def dt(self) -> float:
@@ -89,10 +119,12 @@ def setup(scene: Scene) -> Setup:
     dt = b["dt"]
     Bd = solid_angle_factor(d)
     params = np.zeros(PARAMS.width)
+    ng = n_groups(b["particles"], b["group_size"])
+    fgg, fig = pair_rate_factors(b["particles"], ng)
     params[PARAMS.dt] = dt
     params[PARAMS.s2] = xi2 * dt
-    params[PARAMS.cgg] = 0.5 * Bd * dt  # x (gas particles of the group)
-    params[PARAMS.cig] = Bd * (0.5 * (1.0 + om)) ** (d - 1) * dt  # x (intruders of the group)
+    params[PARAMS.cgg] = 0.5 * Bd * dt * fgg  # x (gas particles of the group)
+    params[PARAMS.cig] = Bd * (0.5 * (1.0 + om)) ** (d - 1) * dt * fig  # x (its intruders)
     params[PARAMS.alpha] = sy["alpha"]
     params[PARAMS.alpha0] = sy["alpha0"]
     params[PARAMS.mu] = 1.0 / (1.0 + M)
@@ -104,7 +136,6 @@ def setup(scene: Scene) -> Setup:
     n_prod = max(1, round(b["duration"] / se))
     if ob["D0"]:
         n_prod = max(bps, n_prod // bps * bps)  # whole MSD segments only
-    ng = n_groups(b["particles"], b["group_size"])
     n0 = b["intruders"] if spec_for(scene).intruders else 0
     return Setup(d=d, M=M, chi=ref.chi, chi0=ref.chi0, zeta_star_gaussian=ref.zeta_star,
                  xi2=xi2, params=params, steps_per_block=spb,
@@ -138,7 +169,8 @@ def initial_state(scene: Scene, su: Setup) -> dict[str, np.ndarray]:
     carry = np.zeros((su.groups, CARRY.width))
     carry[:, CARRY.gmax] = GMAX_SIGMAS * math.sqrt(2 * T_TARGET)
     carry[:, CARRY.gmax0] = GMAX_SIGMAS * math.sqrt(T_TARGET * (1 + su.gamma_guess / su.M))
-    return {"gas": gas, "intr": intr, "rng": streams(b["seed"], su.groups + 1), "carry": carry,
+    return {"gas": gas, "intr": intr, "gb": su.gas_bounds.copy(),
+            "rng": streams(b["seed"], su.groups + su.chunks), "carry": carry,
             "counts": np.zeros((su.groups, COUNTS.width), np.int64),
             "step": np.int64(0), "block": np.int64(0)}
 
