@@ -362,7 +362,9 @@ def _quadrature_grid(M1: float):
     scalar integrands used here ĝ = z and ∫dΩ_ĝ = 4π; |g| by Gauss–Legendre on
     [0, 14/√μ]; the hemisphere k·ĝ > 0 by Gauss–Legendre in cos θ and the trapezoid rule in
     the azimuth (both exact for a polynomial dependence on k).  Float64 accuracy ~1e-13.
-    Returns (c0, c, c0', c', k, weight) broadcast on a (G, |g|, k) grid.
+    Returns (c0, c, c0', c', k, weight) broadcast on a (G, |g|, k) grid.  Used only by
+    numerical_transfer_source, whose integrand carries k itself (not only through g'), so
+    the exact rule of :func:`bracket_rule_sizes` does not apply to it.
     """
     import numpy as np
     from scipy.special import roots_hermitenorm, roots_legendre
@@ -402,31 +404,14 @@ def _quadrature_grid(M1: float):
     return c0, c, c0p, cp, Kb, W
 
 
-def _S1C(C):
-    return (2.5 - (C * C).sum(-1))[..., None] * C
-
-
 def numerical_brackets(M1: float) -> Brackets:
-    """The five brackets of :func:`brackets`, from their definition (C&C ch. 4) by quadrature.
+    """The five brackets of :func:`brackets`, from their definition (C&C ch. 4) by the exact
+    quadrature of :func:`numerical_bracket_matrices` at N = 2.
 
-    Independent of the C&C Omega-integral expressions; divided by Omega^(1)(1) = π (2π μ)^(-1/2).
+    Independent of the C&C Omega-integral expressions; in units of Omega^(1)(1) = π (2π μ)^(-1/2).
     """
-    import numpy as np
-
-    M1 = float(M1)
-    M2 = 1.0 - M1
-    c0, c, c0p, cp, _, W = _quadrature_grid(M1)
-    C0, C0p = c0 * np.sqrt(M1 / 2), c0p * np.sqrt(M1 / 2)
-    C, Cp = c * np.sqrt(M2 / 2), cp * np.sqrt(M2 / 2)
-    d0 = C0 - C0p
-    d1 = _S1C(C0) - _S1C(C0p)
-    e1 = _S1C(C) - _S1C(Cp)
-    O11 = np.pi / np.sqrt(2 * np.pi * M1 * M2)
-
-    def br(x, y):
-        return float(0.5 * (W * (x * y).sum(-1)).sum() / O11)
-
-    return Brackets(br(d0, d0), br(d0, d1), br(d1, d1), br(e1, d0), br(e1, d1))
+    a, h = numerical_bracket_matrices(M1, 2)
+    return Brackets(a[0, 0], a[0, 1], a[1, 1], h[0, 0], h[0, 1])
 
 
 def numerical_transfer_source(M1: float) -> tuple[float, float]:
@@ -463,37 +448,105 @@ def _sonine_values(p: int, x):
     return sum(float(c) * x**k for k, c in enumerate(_sonine_coeffs(p)))
 
 
+def bracket_rule_sizes(N: int) -> tuple[int, int, int, int]:
+    """(n_G, n_r, n_s, n_psi): a product rule that is *exact* for the Sonine brackets
+    [S^p C_i, S^q C_j] with p, q < N (rigid spheres, d = 3).
+
+    Degree argument (units T = 1, m0 + m = 1, sigma12 = 1; G centre-of-mass velocity,
+    g = r ẑ and g' = g - 2 (k·g) k relative velocities, k = (sinθ cosψ, sinθ sinψ, t),
+    t = cosθ > 0, s = t^2).  Every velocity is linear in (G, g, g'): c0 = G + M2 g,
+    c0' = G + M2 g' (the gas with -M1), so the bracket integrand
+    (F(c0) - F(c0'))·(F_q(c0) - F_q(c0')), F = S^p(M1 c0^2/2) c0, is a polynomial in
+    (G, g, g') of total degree <= 2(p+q)+2, and in G alone of degree <= 2(p+q): the top
+    G-degree term of F(G + M2 g) and F(G + M2 g') is the same and cancels in each difference.
+    * G (Gaussian N(0, 1) per axis): per-axis degree <= 2(p+q) <= 4N-4; Gauss–Hermite with
+      n nodes is exact to degree 2n-1, so n_G = 2N-1.
+    * ψ: since the G rule is exact for every fixed k, the G sum equals the isotropic
+      Gaussian average, a rotation-invariant polynomial of g, g', i.e. of g^2 = g'^2 = r^2
+      and g·g' = r^2 (1 - 2 s) alone: it does not depend on ψ, so n_psi = 1.
+    * s: that polynomial has degree <= p+q+1 <= 2N-1 in g·g', hence in s; the hemisphere
+      with its flux factor t is ∫_0^1 t P(t^2) dt = (1/2) ∫_0^1 P(s) ds: Gauss–Legendre in
+      s, exact to degree 2n-1, so n_s = N.
+    * r: degree <= p+q+1 <= 2N-1 in u = r^2 as well; with the Maxwellian of g and the flux
+      factor r, ∫ r^3 Q(r^2) e^{-μ r^2/2} dr = (2/μ^2) ∫ x Q(2x/μ) e^{-x} dx, x = μ r^2/2:
+      generalised Gauss–Laguerre (α = 1), exact to degree 2n-1, so n_r = N.
+    The only error is float64 round-off (measured <= ~1e-14 relative); one node more on any
+    axis changes nothing, one fewer on the G or r axis does (tests/test_dense_elastic.py).
+    The s bound is sufficient, not tight (measured: N - 1 nodes are still exact).
+    At N = 6 the rule has 11^3 · 6 · 6 = 47916 points.
+    """
+    return 2 * N - 1, N, N, 1
+
+
+#: Quadrature points per block of the bracket sums (memory ~ 8 * 3 * (2N - 1) * 4 bytes a point).
+BLOCK_POINTS = 1 << 15
+
+
 @functools.lru_cache(maxsize=None)
-def numerical_bracket_matrices(M1: float, N: int):
+def numerical_bracket_matrices(M1: float, N: int, sizes: tuple[int, int, int, int] | None = None):
     """(a, h) by quadrature of the bracket definitions (C&C ch. 4) for rigid spheres, in
     units of Omega^(1)(1):  a[p, q] = [S^p C0, S^q C0]'_01 (p, q < N), h[p, q] =
     [S^p C, S^q C0]''_01 (gas polynomial p = 1 ... N-1 at row p - 1, tracer q < N).
-    With M1 = 1/2 the same grid gives the one-component gas: a + h-like brackets of
-    C&C ch. 9 (see gas_bracket_matrix). The grid (_quadrature_grid) is exact for the
-    polynomial dependence on G and on k up to N = 3 (degree 2(p+q)+2 <= 10)."""
-    import numpy as np
+    With M1 = 1/2 the same sums give the one-component gas (see gas_bracket_matrix).
 
-    if N > 3:
-        raise ValueError("the quadrature grid is exact only up to N = 3")
+    The product rule of :func:`bracket_rule_sizes` (``sizes`` overrides it, for the
+    exactness tests) is exact for every bracket here; the Gauss–Hermite G nodes are summed
+    in blocks of about BLOCK_POINTS points (accumulating the Gram matrix of the 2N-1
+    collision differences), so memory stays below ~50 MB for any sizes.
+    """
+    import numpy as np
+    from scipy.special import roots_genlaguerre, roots_hermitenorm, roots_legendre
+
     M1 = float(M1)
     M2 = 1.0 - M1
-    c0, c, c0p, cp, _, W = _quadrature_grid(M1)
-    C0, C0p = c0 * np.sqrt(M1 / 2), c0p * np.sqrt(M1 / 2)
-    C, Cp = c * np.sqrt(M2 / 2), cp * np.sqrt(M2 / 2)
-    O11 = np.pi / np.sqrt(2 * np.pi * M1 * M2)
+    mu = M1 * M2
+    nG, nr, ns, npsi = bracket_rule_sizes(N) if sizes is None else sizes
+    # G ~ N(0, 1) per axis
+    xh, wh = roots_hermitenorm(nG)
+    wh = wh / np.sqrt(2 * np.pi)
+    G = np.stack(np.meshgrid(xh, xh, xh, indexing="ij"), -1).reshape(-1, 3)
+    WG = np.einsum("i,j,k->ijk", wh, wh, wh).ravel()
+    # |g| = r: Maxwellian 4π r^2 (μ/2π)^{3/2} e^{-μ r^2/2} times the flux factor r
+    xr, wr = roots_genlaguerre(nr, 1.0)
+    r = np.sqrt(2 * xr / mu)
+    Wr = 4 * np.pi * (mu / (2 * np.pi)) ** 1.5 * 2 / mu**2 * wr
+    # hemisphere k·ĝ = t > 0 with the flux factor t (ĝ = ẑ by rotational invariance):
+    # ∫ dψ ∫_0^1 t dt = ∫ dψ (1/2) ∫_0^1 ds, s = t^2 by Gauss–Legendre, ψ by the trapezoid rule
+    xs, ws = roots_legendre(ns)
+    t = np.sqrt(0.5 * (xs + 1))
+    psi = 2 * np.pi * np.arange(npsi) / npsi
+    st = np.sqrt(1 - t**2)
+    K = np.stack([np.outer(st, np.cos(psi)).ravel(), np.outer(st, np.sin(psi)).ravel(),
+                  np.repeat(t, npsi)], axis=1)
+    Wk = np.repeat(0.25 * ws, npsi) * (2 * np.pi / npsi)
+    tk = np.repeat(t, npsi)
+    # the (r, k) part of the grid, shared by every block of G nodes
+    gz = np.repeat(r, K.shape[0])                                   # (nr*nk,)
+    rtk = (np.outer(r, tk).ravel())[:, None] * np.tile(K, (nr, 1))  # r (k·ĝ) k, (nr*nk, 3)
+    Wrk = np.outer(Wr, Wk).ravel()
+    ez = np.array([0.0, 0.0, 1.0])
+    s0, s = np.sqrt(M1 / 2), np.sqrt(M2 / 2)
 
-    def diff(X, Xp, p):
-        return _sonine_values(p, (X * X).sum(-1))[..., None] * X - _sonine_values(p, (Xp * Xp).sum(-1))[..., None] * Xp
+    def sdiff(X, Xp, p):
+        return (_sonine_values(p, (X * X).sum(-1))[..., None] * X
+                - _sonine_values(p, (Xp * Xp).sum(-1))[..., None] * Xp)
 
-    d0 = [diff(C0, C0p, p) for p in range(N)]
-    dg = [diff(C, Cp, p) for p in range(1, N)]
-
-    def br(x, y):
-        return float(0.5 * (W * (x * y).sum(-1)).sum() / O11)
-
-    a = np.array([[br(d0[p], d0[q]) for q in range(N)] for p in range(N)])
-    h = np.array([[br(dg[p], d0[q]) for q in range(N)] for p in range(N - 1)])
-    return a, h
+    gram = np.zeros((2 * N - 1, 2 * N - 1))
+    step = max(1, BLOCK_POINTS // gz.size)
+    for i in range(0, G.shape[0], step):
+        Gb = G[i:i + step, None, :]
+        c0 = Gb + M2 * gz[None, :, None] * ez
+        c = Gb - M1 * gz[None, :, None] * ez
+        C0, C0p = s0 * c0, s0 * (c0 - 2 * M2 * rtk)
+        C, Cp = s * c, s * (c + 2 * M1 * rtk)
+        D = np.stack([sdiff(C0, C0p, p) for p in range(N)]
+                     + [sdiff(C, Cp, p) for p in range(1, N)], -1)   # (b, nr*nk, 3, 2N-1)
+        W = (WG[i:i + step, None] * Wrk[None, :])[..., None, None]
+        D = D.reshape(-1, 2 * N - 1)
+        gram += D.T @ (D * np.broadcast_to(W, (Gb.shape[0], gz.size, 3, 1)).reshape(-1, 1))
+    O11 = np.pi / np.sqrt(2 * np.pi * mu)
+    gram *= 0.5 / O11
+    return gram[:N, :N].copy(), gram[N:, :N].copy()
 
 
 def gas_bracket_matrix(N: int):
@@ -511,7 +564,8 @@ def sonine_norm(q: int) -> mp.mpf:
 
 def reduced_coefficients_order(M, omega, phi, N: int) -> dict[str, float]:
     """D0*, D^T*, D* of the elastic (α = α0 = 1) dense rigid-sphere tracer in the N-th
-    Sonine approximation (N <= 3), float64, from brackets by quadrature.
+    Sonine approximation (any N; brackets exact by :func:`bracket_rule_sizes`), float64,
+    from brackets by quadrature.
 
     The structure is that of :func:`reduced_coefficients` at order 2, continued: tracer
     S^0 ... S^(N-1); the gas's heat-conduction function with S^1 ... S^(N-1), solved from
@@ -521,7 +575,7 @@ def reduced_coefficients_order(M, omega, phi, N: int) -> dict[str, float]:
     polynomial form (López de Haro, Cohen & Kincaid, J. Chem. Phys. 78, 2746 (1983); the
     thermal-diffusion case: Kincaid, Cohen & López de Haro, J. Chem. Phys. 86, 963 (1987));
     the Enskog collision brackets are chi0 (tracer-gas) and chi (gas-gas) times the dilute
-    ones. At N = 2 this is :func:`reduced_coefficients` (tested), at N = 3 a new check.
+    ones. At N = 2 this is :func:`reduced_coefficients` (tested), at N >= 3 a new check.
     """
     import numpy as np
 
