@@ -470,8 +470,9 @@ def bracket_rule_sizes(N: int) -> tuple[int, int, int, int]:
     * r: degree <= p+q+1 <= 2N-1 in u = r^2 as well; with the Maxwellian of g and the flux
       factor r, ∫ r^3 Q(r^2) e^{-μ r^2/2} dr = (2/μ^2) ∫ x Q(2x/μ) e^{-x} dx, x = μ r^2/2:
       generalised Gauss–Laguerre (α = 1), exact to degree 2n-1, so n_r = N.
-    The only error is float64 round-off (measured <= ~1e-14 relative); one node more on any
-    axis changes nothing, one fewer on the G or r axis does (tests/test_dense_elastic.py).
+    The only error is float64 round-off (measured ~1e-15 of the largest bracket); one node
+    more on any axis changes nothing, one fewer on the G or r axis does
+    (tests/test_dense_elastic.py).
     The s bound is sufficient, not tight (measured: N - 1 nodes are still exact).
     At N = 6 the rule has 11^3 · 6 · 6 = 47916 points.
     """
