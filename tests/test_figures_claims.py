@@ -254,3 +254,16 @@ def test_fign2_with_real_dsmc_on_a_tiny_budget(tmp_path, monkeypatch):
     text = (tmp_path / "fign2.csv").read_text()
     assert "DSMC, M = 2" in text and "DSMC, M = 0.125" in text
     assert res.numbers["dsmc_max_rel_dev"] < 0.1
+
+
+def test_fig2_dsmc_chi2_counts_measured_points_against_the_named_order():
+    """A point on Lambda[6] adds 0, one 2 sigma off adds 4, a flagged point nothing."""
+    from granseg import thermal_diffusion_factor
+    lam6 = float(thermal_diffusion_factor(d=3, M=8.0, omega=2.0, phi=0.0, alpha=0.7,
+                                          alpha0=0.7, gstar=0.0, order=6))
+    row = {"alpha": 0.7, "alpha0": 0.7, "omega": 2.0, "Lambda_err": 0.01}
+    rows = [{**row, "Lambda": lam6, "status": "measured"},
+            {**row, "Lambda": lam6 + 0.02, "status": "measured"},
+            {**row, "Lambda": lam6 + 0.5, "status": "not measured: not relaxed"}]
+    chi2, n = slab_lambda.chi2_against(6, rows)
+    assert n == 2 and chi2 == pytest.approx(4.0)

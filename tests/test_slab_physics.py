@@ -173,11 +173,5 @@ def test_strong_gravity_sign_follows_gamma_minus_M(k):
     of gamma = M): sign(Lambda) = sign(gamma - M) by > 3.5 sigma, with gamma and g* measured.
     At g* = 0 the theory's sign is the opposite one, so gravity set the sign; the intruders
     start from the gas profile (Lambda = 0)."""
-    sy = slab_checks.GRAVITY_PAIR[k]
     r = simulate(slab_checks.strong_gravity(k, "fast", seed=61 + k, start=0.0), progress=False)
-    sign = math.copysign(1.0, r.gamma - sy["M"])
-    assert abs(r.gamma - sy["M"]) > 5 * r.gamma_err
-    assert r.gstar < -1.0
-    assert sign * r.Lambda > 3.5 * r.Lambda_err
-    assert sign * slab_checks.theory(sy, 2, gstar=0.0) < 0
-    assert sign * r.Lambda_theory["2"] > 0
+    assert not slab_checks.gravity_sign_failures(r, k, sigmas=3.5)

@@ -88,3 +88,20 @@ def test_slab_resume_is_bit_identical(tmp_path):
     assert lines[0].startswith("z,lambda,n,n_err") and len(lines) == 1 + 24
     assert json.loads((tmp_path / "b" / "slab_small" / "result.json").read_text())["Lambda"] \
         == full.Lambda
+
+
+def test_slab_extension_is_bit_identical(tmp_path):
+    """A finished run extended (duration and batches doubled: batches as long as before) is
+    the run made at the longer budget from the start; another batch length is refused."""
+    longer = _with(budget__duration=4.0, budget__batches=8)
+    full = simulate(longer, out=tmp_path / "a", progress=False)
+    short = simulate(SMALL, out=tmp_path / "b", progress=False)
+    assert short.complete
+    ext = simulate(longer, out=tmp_path / "b", progress=False, resume=True)
+    assert ext.complete and ext.steps == full.steps
+    a, b = full.summary(), ext.summary()
+    a.pop("wall_time"), b.pop("wall_time")
+    assert a == b
+    with pytest.raises(ValueError, match="budget.batches"):
+        simulate(_with(budget__duration=6.0, budget__batches=10), out=tmp_path / "b",
+                 progress=False, resume=True)

@@ -58,14 +58,20 @@ def _tracer(seed, start, walls=slab_checks.WALLS):
                     progress=False)
 
 
-def test_elastic_tracer_lambda_from_both_sides():
+@pytest.fixture(scope="module")
+def tracer_from_0():
+    """The full-gradient run started at Lambda = 0 (checks 3 and 5 share it)."""
+    return _tracer(8301, 0.0)
+
+
+def test_elastic_tracer_lambda_from_both_sides(tracer_from_0):
     """Lambda of the last third (300/nu, after ~20 relaxation times) of the runs started at
     0 and at 2 Lambda[6]: each within 3.5 sigma of Lambda[6], the two within 3.5 combined
     sigma of each other, sigma < 0.008; the second Sonine > 5 sigma away."""
     sy = slab_checks.LIGHT_TRACER
     conv = slab_checks.theory(sy, slab_checks.CONVERGED_ORDER)
     lam2 = slab_checks.theory(sy, 2)
-    runs = [_tracer(8301, 0.0), _tracer(8302, round(2 * conv, 4))]
+    runs = [tracer_from_0, _tracer(8302, round(2 * conv, 4))]
     for r in runs:
         assert r.Lambda_last_err < 0.008
         assert abs(r.Lambda_last - conv) < 3.5 * r.Lambda_last_err
@@ -75,10 +81,10 @@ def test_elastic_tracer_lambda_from_both_sides():
                                                                  b.Lambda_last_err)
 
 
-def test_halving_the_gradient_leaves_lambda_unchanged():
+def test_halving_the_gradient_leaves_lambda_unchanged(tracer_from_0):
     """Last thirds of the full- and half-gradient runs (both started at 0): agree within 3.5
     combined sigma, sigma_combined < 0.015."""
-    full = _tracer(8301, 0.0)
+    full = tracer_from_0
     half = _tracer(8303, 0.0, walls=slab_checks.HALF_WALLS)
     err = math.hypot(full.Lambda_last_err, half.Lambda_last_err)
     assert err < 0.015
@@ -88,12 +94,10 @@ def test_halving_the_gradient_leaves_lambda_unchanged():
 
 @pytest.mark.parametrize("k", [0, 1])
 def test_strong_gravity_sign_follows_gamma_minus_M(k):
-    sy = slab_checks.GRAVITY_PAIR[k]
+    """The default test's assertions at 5 sigma, and the measured Lambda near the second
+    Sonine's at the bulk-mean g*."""
     r = simulate(slab_checks.strong_gravity(k, "long", seed=8304 + k, start=0.0),
                  progress=False)
-    sign = math.copysign(1.0, r.gamma - sy["M"])
-    assert r.gstar < -1.0
-    assert sign * r.Lambda > 5.0 * r.Lambda_err
-    assert sign * slab_checks.theory(sy, 2) < 0
+    assert not slab_checks.gravity_sign_failures(r, k, sigmas=5.0)
     lam2 = r.Lambda_theory["2"]
     assert abs(r.Lambda - lam2) < 3.5 * r.Lambda_err + 0.1 * abs(lam2)

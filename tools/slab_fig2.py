@@ -2,7 +2,7 @@
 
     python -m tools.slab_fig2 [--budget fast|long] [--runs DIR] [--data DIR] [--resume]
                               [--alphas 0.7,0.7 [0.5,0.9]] [--omegas 0.7,1.3,...] [--gravity]
-                              [--length 50] [--time-factor 1]
+                              [--length 50] [--time-factor 1] [--batches 32]
 
 d = 3, phi = 0, M = omega^3 (equal material density), sigma0/sigma = omega in
 {0.7, 1.3, 1.6, 2, 3, 4}. Each point is a slab between diffuse walls (T_bottom = 0.8,
@@ -14,6 +14,9 @@ DSMC. Results (long budget) go to granseg/data/slab_fig2.{csv,json} after
 every point (scenes and seeds included), resumable; the fast budget writes under --runs only.
 Rows of earlier invocations are kept (a point re-run in a longer slab, --length, or for longer,
 --time-factor, is a new row beside the old one; the figure shows the longest run of a point).
+--batches N --resume extends a finished run (same seed, same run directory) to N production
+batches of the same length: bit-identical to a run made that long from the start, again a new
+row beside the shorter one.
 """
 from __future__ import annotations
 
@@ -117,6 +120,9 @@ def main(argv=None) -> int:
                     help="slab length in mean free paths (heavy intruders: longer)")
     ap.add_argument("--time-factor", type=float, default=1.0,
                     help="multiplies the equilibration and the production time")
+    ap.add_argument("--batches", type=int, default=None,
+                    help="production batches (default 32 long, 16 fast) at a fixed batch "
+                         "length: with --resume a finished run of the point is extended")
     args = ap.parse_args(argv)
     omegas = [float(x) for x in args.omegas.split(",")]
     pts = []
@@ -137,7 +143,8 @@ def main(argv=None) -> int:
         seed = (seed_for(a, a0, i) + int(round(1000 * g))
                 + (0 if (args.length, args.time_factor) == (50.0, 1.0)
                    else 50 + int(args.length) + 10_000 * int(round(args.time_factor))))
-        sc = scene_for(w, a, a0, g, args.budget, seed, args.length, args.time_factor)
+        sc = scene_for(w, a, a0, g, args.budget, seed, args.length, args.time_factor,
+                       args.batches)
         key = _key(sc)
         mine.add(key)
         if key in old:

@@ -31,6 +31,14 @@ def save(path: Path, arrays: dict[str, np.ndarray], scene: dict[str, Any]) -> No
     os.replace(tmp, path)
 
 
+def scene_of(path: Path) -> dict[str, Any]:
+    """The scene a checkpoint belongs to (ValueError for another format)."""
+    with np.load(Path(path), allow_pickle=False) as z:
+        if int(z["_format"]) != FORMAT:
+            raise ValueError(f"{path}: checkpoint format {int(z['_format'])}, expected {FORMAT}")
+        return json.loads(str(z["_scene"]))
+
+
 def load(path: Path, scene: dict[str, Any]) -> dict[str, np.ndarray]:
     """The arrays of a checkpoint; ValueError if it belongs to another scene or format."""
     with np.load(Path(path), allow_pickle=False) as z:

@@ -26,6 +26,7 @@ n <= 5/3, and lambda/2.4 in the cold wall's cell, n = 2.06), walls 1.0/0.25, dt 
 """
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from .. import thermal_diffusion_factor
@@ -98,3 +99,22 @@ def strong_gravity(k: int, budget: str, *, seed: int, start: float) -> dict[str,
 def theory(system: dict[str, float], order: int, gstar: float = 0.0) -> float:
     """The theory's Lambda at a check's state point (d = 3, phi = 0)."""
     return float(thermal_diffusion_factor(d=3, phi=0.0, gstar=gstar, order=order, **system))
+
+
+def gravity_sign_failures(r: Any, k: int, sigmas: float) -> list[str]:
+    """Check 6's assertions on a strong-gravity run r of GRAVITY_PAIR[k] (any budget): the
+    ones that fail, as text (empty: passed). gamma - M resolved (> 5 sigma), g* < -1, the
+    measured sign(Lambda) = sign(gamma - M) by > `sigmas` sigma, the second Sonine's sign
+    the opposite one at g* = 0 (so gravity set it) and the same one at the measured g*."""
+    sy = GRAVITY_PAIR[k]
+    sign = math.copysign(1.0, r.gamma - sy["M"])
+    checks = {
+        f"|gamma - M| = {abs(r.gamma - sy['M']):.4g} not > 5 x {r.gamma_err:.3g}":
+            abs(r.gamma - sy["M"]) > 5.0 * r.gamma_err,
+        f"g* = {r.gstar:.4g} not < -1": r.gstar < -1.0,
+        f"sign(gamma - M) Lambda = {sign * r.Lambda:.4g} not > {sigmas:g} x {r.Lambda_err:.3g}":
+            sign * r.Lambda > sigmas * r.Lambda_err,
+        "Lambda[2] at g* = 0 has the sign of gamma - M": sign * theory(sy, 2) < 0,
+        "Lambda[2] at the measured g* has the sign of M - gamma": sign * r.Lambda_theory["2"] > 0,
+    }
+    return [text for text, ok in checks.items() if not ok]

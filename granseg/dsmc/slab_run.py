@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 import math
 import time
 from dataclasses import dataclass, field
@@ -298,6 +299,37 @@ def _profiles_csv(files: RunFiles) -> Path:
     return files.root / "profiles.csv"
 
 
+def _load_or_extend(path, scene: dict, su: SlabSetup) -> dict[str, np.ndarray]:
+    """The checkpoint's state for `scene`, or, when the checkpoint's scene differs only by a
+    shorter production (budget.duration and budget.batches in the same proportion, so the
+    batches are equally long), that state with empty batches appended: the production then
+    continues where it stopped, and the extended run is bit-identical to one run at the
+    longer budget from the start (the batch of a block, block * batches // n_prod, is the
+    same in both). Anything else: checkpoint.load's ValueError."""
+    old = checkpoint.scene_of(path)
+    new = json.loads(json.dumps(scene, sort_keys=True))
+
+    def rest(s: dict) -> dict:
+        return {**s, "budget": {k: v for k, v in s["budget"].items()
+                                if k not in ("duration", "batches")}}
+
+    if old == new or rest(old) != rest(new):
+        return checkpoint.load(path, scene)
+    nb0, nb = old["budget"]["batches"], new["budget"]["batches"]
+    n_prod0 = max(nb0, round(old["budget"]["duration"] / (su.steps_per_block
+                                                           * su.params[PARAMS["dt"]])))
+    if nb < nb0 or nb * n_prod0 != nb0 * su.n_prod:
+        raise ValueError(
+            f"budget.batches = {nb} cannot extend the checkpoint's {nb0} batches of "
+            f"{n_prod0} blocks; allowed: a run extended keeps the batch length "
+            f"(budget.duration = {old['budget']['duration']:g} * batches / {nb0})")
+    st = checkpoint.load(path, old)
+    for k in ("acc_prof", "acc_tally", "acc_n"):
+        a = st[k]
+        st[k] = np.concatenate([a, np.zeros((nb - nb0,) + a.shape[1:])])
+    return st
+
+
 def simulate_slab(sc: Scene, *, out=None, resume: bool = False, progress: bool = True,
                   max_blocks: int | None = None) -> SlabResult:
     """Run a single-point slab scene (see granseg.dsmc.simulate for the arguments)."""
@@ -308,7 +340,7 @@ def simulate_slab(sc: Scene, *, out=None, resume: bool = False, progress: bool =
     paths = None if out is None else RunFiles.for_scene(out, sc)
     scene_dict = sc.to_dict()
     if resume and paths and paths.checkpoint.exists():
-        st = checkpoint.load(paths.checkpoint, scene_dict)
+        st = _load_or_extend(paths.checkpoint, scene_dict, su)
     else:
         st = initial_state(sc, su, spec)
     work = _work(su, st)

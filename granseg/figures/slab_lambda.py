@@ -37,7 +37,8 @@ GSTAR_PER_G = -30.0
 
 
 def scene_for(omega: float, alpha: float, alpha0: float, g: float, budget: str,
-              seed: int, length: float = 50.0, time_factor: float = 1.0) -> dict:
+              seed: int, length: float = 50.0, time_factor: float = 1.0,
+              batches: "int | None" = None) -> dict:
     """One fig2 point in the slab. The intruders start (half-way through the equilibration)
     from n0 ~ n T^(-Lambda[2]), the second Sonine's Lambda at the expected g*: heavy intruders relax
     diffusively over ~50-150/nu, so a start near the answer shortens the equilibration; the
@@ -45,7 +46,9 @@ def scene_for(omega: float, alpha: float, alpha0: float, g: float, budget: str,
 
     length (mean free paths, 5 cells each) and time_factor (multiplies the equilibration and
     the production) size the slab for heavy intruders, whose relaxation length and time are
-    longer than the gas's; at the defaults the scene is the shipped long/fast one."""
+    longer than the gas's; at the defaults the scene is the shipped long/fast one. batches
+    (default: the budget's) lengthens the production at a fixed batch length: the same run
+    directory, so a finished run resumed at more batches is extended, not re-run."""
     guess = round(float(thermal_diffusion_factor(
         d=3, M=omega ** 3, omega=omega, phi=0.0, alpha=alpha, alpha0=alpha0,
         gstar=GSTAR_PER_G * g * 50.0 / length, order=2)), 4)
@@ -55,6 +58,9 @@ def scene_for(omega: float, alpha: float, alpha0: float, g: float, budget: str,
         b["equilibration"] *= time_factor
         b["duration"] *= time_factor
         tag = f"_L{length:g}_t{time_factor:g}"
+    if batches is not None and batches != b["batches"]:
+        b["duration"] *= batches / b["batches"]
+        b["batches"] = batches
     return {
         "name": f"slab_fig2_a{alpha:g}_a0{alpha0:g}_w{omega:g}_g{g:g}_{budget}{tag}",
         "description": "d=3, phi=0, M=omega^3: Lambda (1) in a slab with local energy balance",
@@ -94,6 +100,17 @@ def stored_points() -> list[dict]:
                                       best[key].get("duration", 250.0)):
             best[key] = r
     return list(best.values())
+
+
+def chi2_against(order: int, rows: list[dict]) -> tuple[float, int]:
+    """(chi^2, number of points) of the rows' measured Lambda against the Sonine order
+    `order` at g* = 0: sum of ((Lambda - Lambda[order]) / Lambda_err)^2 over the rows whose
+    status is "measured" (each a degree of freedom: the theory has no fitted parameter)."""
+    meas = [r for r in rows if r["status"] == "measured"]
+    chi2 = sum(((r["Lambda"] - float(thermal_diffusion_factor(
+        d=3, M=r["omega"] ** 3, omega=r["omega"], phi=0.0, alpha=r["alpha"],
+        alpha0=r["alpha0"], gstar=0.0, order=order))) / r["Lambda_err"]) ** 2 for r in meas)
+    return float(chi2), len(meas)
 
 
 def fast_points(progress=None) -> list[dict]:
@@ -153,6 +170,10 @@ def build_fig2_dsmc(out: Path, budget: str = "fast", progress=None) -> FigureRes
                          f"{r['Lambda']:+.3f} ± {r['Lambda_err']:.3f}"
                          for r in sorted(long, key=lambda r: (-r["alpha"], r["omega"])))
                or "no stored DSMC points")
+    if long:
+        chi2, n = chi2_against(6, long)
+        res.numbers["DSMC long run chi2 against Sonine order 6"] = {"chi2": chi2, "points": n}
+        res.key += f"; chi2 against Sonine order 6: {chi2:.1f} for {n} points"
     fig, (ax,) = agg_figure()
     for s in series:
         draw(ax, s)
