@@ -78,8 +78,10 @@ def test_identical_intruders_have_gamma_one():
 
 @pytest.mark.slow
 def test_identical_intruders_have_gamma_one_to_1e3():
-    """As above with 8x the statistics: sigma < 3.4e-4, so gamma = 1 to 1e-3 at 3 sigma."""
-    r = identical_in_box(240.0, 14)
+    """As above with 13x the statistics: sigma < 3.4e-4, so gamma = 1 to 1e-3 at 3 sigma.
+    (240/nu, 8x, gave sigma = 3.8e-4 at this seed, gamma - 1 = +3.2e-4: the re-blocked error
+    falls slower than 1/sqrt(t) there; 400/nu gives 1.00031 +- 0.00023.)"""
+    r = identical_in_box(400.0, 14)
     assert r.gamma_err < 3.4e-4
     assert abs(r.gamma - 1.0) < 3.0 * r.gamma_err
 

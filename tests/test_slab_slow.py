@@ -42,9 +42,12 @@ def slab(name, system, budget, walls=WALLS, g=0.0, thermostat=False, length=40.0
 
 
 def test_fourier_conductivity_is_chapman_enskog():
+    """kappa' within 3 sigma (or 2 %) of Chapman-Enskog with sigma < 1.5 %. 300/nu gave
+    sigma = 2.1 % (kappa' = 0.680 +- 0.015), so the run is 900/nu (batches of the same
+    9.4/nu): 0.6810 +- 0.0090 against 0.6778 at this seed."""
     r = simulate(slab("kappa", {"alpha": 1.0},
                       {"particles": 40000, "intruders": 0, "equilibration": 60.0,
-                       "duration": 300.0, "seed": 41}), progress=False)
+                       "duration": 900.0, "batches": 96, "seed": 41}), progress=False)
     kappa_ce = 1.02522 * 75.0 / (64.0 * math.sqrt(math.pi))
     assert r.kappa_err < 0.015 * kappa_ce
     assert abs(r.kappa - kappa_ce) < max(3.0 * r.kappa_err, 0.02 * kappa_ce)
