@@ -78,8 +78,10 @@ def test_identical_intruders_have_gamma_one():
 
 @pytest.mark.slow
 def test_identical_intruders_have_gamma_one_to_1e3():
-    """As above with 8x the statistics: sigma < 3.4e-4, so gamma = 1 to 1e-3 at 3 sigma."""
-    r = identical_in_box(240.0, 14)
+    """As above with 13x the statistics: sigma < 3.4e-4, so gamma = 1 to 1e-3 at 3 sigma.
+    (240/nu, 8x, gave sigma = 3.8e-4 at this seed, gamma - 1 = +3.2e-4: the re-blocked error
+    falls slower than 1/sqrt(t) there; 400/nu gives 1.00031 +- 0.00023.)"""
+    r = identical_in_box(400.0, 14)
     assert r.gamma_err < 3.4e-4
     assert abs(r.gamma - 1.0) < 3.0 * r.gamma_err
 
@@ -173,11 +175,5 @@ def test_strong_gravity_sign_follows_gamma_minus_M(k):
     of gamma = M): sign(Lambda) = sign(gamma - M) by > 3.5 sigma, with gamma and g* measured.
     At g* = 0 the theory's sign is the opposite one, so gravity set the sign; the intruders
     start from the gas profile (Lambda = 0)."""
-    sy = slab_checks.GRAVITY_PAIR[k]
     r = simulate(slab_checks.strong_gravity(k, "fast", seed=61 + k, start=0.0), progress=False)
-    sign = math.copysign(1.0, r.gamma - sy["M"])
-    assert abs(r.gamma - sy["M"]) > 5 * r.gamma_err
-    assert r.gstar < -1.0
-    assert sign * r.Lambda > 3.5 * r.Lambda_err
-    assert sign * slab_checks.theory(sy, 2, gstar=0.0) < 0
-    assert sign * r.Lambda_theory["2"] > 0
+    assert not slab_checks.gravity_sign_failures(r, k, sigmas=3.5)

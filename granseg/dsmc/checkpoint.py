@@ -36,6 +36,14 @@ def save(path: Path, arrays: dict[str, np.ndarray], scene: dict[str, Any],
     os.replace(tmp, path)
 
 
+def scene_of(path: Path, fmt: int = FORMAT) -> dict[str, Any]:
+    """The scene a checkpoint belongs to (ValueError for another format)."""
+    with np.load(Path(path), allow_pickle=False) as z:
+        if int(z["_format"]) != fmt:
+            raise ValueError(f"{path}: checkpoint format {int(z['_format'])}, expected {fmt}")
+        return json.loads(str(z["_scene"]))
+
+
 def load(path: Path, scene: dict[str, Any], fmt: int = FORMAT) -> dict[str, np.ndarray]:
     """The arrays of a checkpoint; ValueError if it belongs to another scene or format."""
     with np.load(Path(path), allow_pickle=False) as z:
