@@ -437,3 +437,20 @@ def test_diffusion_inversion_of_4_recovers_the_coefficients():
     assert row["D_star"] == pytest.approx(float(c.D_star), rel=1e-9)
     assert row["DT_star"] == pytest.approx(float(c.DT_star), rel=1e-9)
     assert row["D_star_sonine2"] == pytest.approx(float(c.D_star), rel=1e-12)
+
+
+def test_mass_only_tracer_equilibrium_in_a_stratified_gas():
+    """A tracer of the gas's size but three times its mass (omega = 1, M = 3) in the elastic
+    Enskog gas at rest under gravity (phi = 0.1, g = 0.3, walls at T = 1/2): same size, same
+    excess chemical potential, so n0/n ~ exp(-(M - 1) g z/T) exactly, whatever the equation
+    of state (the Enskog-Lorentz operator of two Maxwellians at one T is mass-independent).
+    The fitted slope of ln(n0/n) over -(M - 1) g/T is 1 within 0.075 (4x the scatter of
+    replicas at this budget, 0.018: docs/FINDINGS.md F17), the tracer's T0/T = 1 within 0.02
+    (scatter 0.004). A mass-dependent error of the intruder-gas collisions, of gravity or of
+    the walls on the tracers moves either."""
+    from tools.enskog_tracer_equilibrium import analyse, scene
+
+    sc = scene(omega=1.0, M=3.0, equilibration=36.0, duration=36.0, seed=300)
+    res = analyse(sc, simulate(sc, progress=False).profiles)
+    assert abs(res["closure_free_ratio"] - 1.0) < 0.075, res
+    assert abs(res["T0_over_T"] - 1.0) < 0.02, res

@@ -14,8 +14,8 @@ runs' mean bulk phi. s and Lambda_0: weighted least-squares line through the thr
 cells with 4000 + 4000 particles, so that the intruder profile relaxes (its slowest mode over
 L^2/(pi^2 D), 41/nu at phi = 0.1 and 59/nu at phi = 0.2; in the fig3 slab, L = 30, 92/nu and
 132/nu), under the gravity g (g* = g/dT/dz ~ 0, -0.2, -0.4), dt = 0.02/nu (phi = 0.1) and
-0.015/nu (phi = 0.2, chi 1.35x larger), 240/nu and 360/nu equilibration, 400/nu production
-in 40 batches (see PRODUCTION). Every run is resumable under
+0.015/nu (phi = 0.2, chi 1.35x larger), 240/nu and 360/nu equilibration, 400/nu and 600/nu
+production in 40 batches (see PRODUCTION). Every run is resumable under
 --runs; granseg/data/enskog_diffusion.{csv,json} (rows, slab points, every scene and seed) is
 rewritten after each phi.
 """
@@ -44,9 +44,10 @@ DT = {0.1: 0.02, 0.2: 0.015}
 EQUILIBRATION = {0.1: 240.0, 0.2: 360.0}
 #: Production (1/nu) in 40 batches: with 4000 tracers Lambda fluctuates by ~0.11 over
 #: windows of 50/nu (the slowest mode's shot noise, correlated over ~tau), so a point needs
-#: ~10 tau for |error| ~ 0.04, and the re-blocked jackknife's last level (10 blocks of 40/nu
-#: ~ tau) then estimates that error (docs/FINDINGS.md F19, F18).
-PRODUCTION = 400.0
+#: ~10 tau for |error| ~ 0.04, and the re-blocked jackknife's last level (10 blocks of
+#: 40/nu ~ tau at phi = 0.1) then estimates that error (docs/FINDINGS.md F19, F18);
+#: phi = 0.2 (tau = 59/nu) gets 600/nu.
+PRODUCTION = {0.1: 400.0, 0.2: 600.0}
 ORDERS = (1, 2, 4)
 
 
@@ -67,7 +68,7 @@ def slab_scene(phi: float, g: float, index: int) -> dict:
     sc["geometry"].update({"length": 20.0, "cells": 80})
     sc["geometry"]["intruder_start_lambda"] = round(float(guess), 4)
     sc["budget"].update({"dt": DT[phi], "equilibration": EQUILIBRATION[phi],
-                         "duration": PRODUCTION, "batches": 40,
+                         "duration": PRODUCTION[phi], "batches": 40,
                          "particles": 4000, "intruders": 4000, "seed": 9300 + index})
     return sc
 
