@@ -28,6 +28,7 @@ from granseg.dsmc.enskog_slab import (contact0_consistent, contact_values, ensko
 from granseg.dsmc.slab_kernels import render
 from granseg.dsmc.slab_run import spec_for
 from granseg.reference_state import reference_state
+from tests.reference.periodic_box import assert_box_matches_homogeneous
 
 BUDGET = {"sample_every": 0.2, "batches": 16, "checkpoint_every": 1e9}
 
@@ -88,10 +89,7 @@ def test_periodic_box_equals_homogeneous_enskog_dsmc():
                     "budget": {"particles": 4000, "intruders": 4000, "dt": 0.0025,
                                "sample_every": 0.2, "equilibration": 3.0, "duration": 10.0,
                                "batches": 10, "seed": 12}}, progress=False)
-    assert abs(box.gamma - hom.gamma) < 3.5 * math.hypot(box.gamma_err, hom.gamma_err)
-    assert box.gamma_err < 0.003 * box.gamma
-    assert abs(box.nu_coll_gas / hom.nu_coll_gas - 1) < 0.01
-    assert abs(box.nu_coll_intruder / hom.nu_coll_intruder - 1) < 0.01
+    assert_box_matches_homogeneous(box, hom, gamma_rel_err=0.003)
     pr = box.profiles
     ref = reference_state(3, 2.0, 2.0, 0.2, 0.8)
     nT = float(np.mean(pr["n"] * pr["T"]))

@@ -23,6 +23,7 @@ import pytest
 
 from granseg.dsmc import simulate
 from granseg.dsmc import slab_checks
+from tests.reference.periodic_box import assert_box_matches_homogeneous
 
 BUDGET = {"dt": 0.02, "sample_every": 0.2, "batches": 32, "checkpoint_every": 1e9}
 
@@ -54,10 +55,7 @@ def test_periodic_box_equals_homogeneous_dsmc(d):
                     "budget": {"particles": 4000, "intruders": 4000, "dt": 0.0025,
                                "sample_every": 0.2, "equilibration": 5.0, "duration": 30.0,
                                "batches": 10, "seed": 12}}, progress=False)
-    assert abs(box.gamma - hom.gamma) < 3.5 * math.hypot(box.gamma_err, hom.gamma_err)
-    assert box.gamma_err < 0.005 * box.gamma
-    assert abs(box.nu_coll_gas / hom.nu_coll_gas - 1) < 0.01
-    assert abs(box.nu_coll_intruder / hom.nu_coll_intruder - 1) < 0.01
+    assert_box_matches_homogeneous(box, hom, gamma_rel_err=0.005)
 
 
 def identical_in_box(duration: float, seed: int):

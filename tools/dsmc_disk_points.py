@@ -21,7 +21,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
-from tools.dsmc_paper_points import run_or_reuse
+from tools.dsmc_paper_points import measured_row, report, run_or_reuse
 
 D = 2
 OMEGA = 2.0
@@ -134,15 +134,10 @@ def main(argv=None) -> int:
                 if r is None:
                     continue
                 rows.append({"d": D, "omega": OMEGA, "phi": phi, "M": M, "alpha": alpha,
-                             "alpha0": alpha, "gamma": r.gamma, "gamma_err": r.gamma_err,
-                             "D0_star": r.D0_star, "D0_star_err": r.D0_star_err, "T": r.T,
-                             "a2": r.a2, "a2_intruder": r.a2_intruder, "zeta_star": r.zeta_star,
-                             "seed": seed, **theory(phi, M, alpha)})
+                             "alpha0": alpha, **measured_row(r, seed), **theory(phi, M, alpha)})
                 scenes[sc["name"]] = sc
                 write(rows, scenes, Path(args.data))
-                print(f"phi={phi:g} M={M:g} alpha={alpha:g}: gamma={r.gamma:.5f}±{r.gamma_err:.2g} "
-                      f"D0*={r.D0_star:.5f}±{r.D0_star_err:.2g} ({time.time() - t0:.0f} s)",
-                      flush=True)
+                report(f"phi={phi:g} M={M:g} alpha={alpha:g}", r, t0)
     return 0
 
 

@@ -127,6 +127,20 @@ def run_or_reuse(scene: dict, runs: Path, resume: bool, collect: bool, threads: 
     return simulate(load_scene(scene), out=str(runs), resume=resume, progress=True, threads=threads)
 
 
+def measured_row(r, seed: int) -> dict:
+    """The measured columns of one homogeneous DSMC result, as stored in the data files
+    (shared with tools/dsmc_disk_points.py)."""
+    return {"gamma": r.gamma, "gamma_err": r.gamma_err, "D0_star": r.D0_star,
+            "D0_star_err": r.D0_star_err, "T": r.T, "a2": r.a2,
+            "a2_intruder": r.a2_intruder, "zeta_star": r.zeta_star, "seed": seed}
+
+
+def report(label: str, r, t0: float) -> None:
+    """One progress line per finished point."""
+    print(f"{label}: gamma={r.gamma:.5f}±{r.gamma_err:.2g} "
+          f"D0*={r.D0_star:.5f}±{r.D0_star_err:.2g} ({time.time() - t0:.0f} s)", flush=True)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--budget", choices=sorted(PARTICLES), default="long",
@@ -155,16 +169,11 @@ def main(argv=None) -> int:
             r = run_or_reuse(sc, Path(args.runs), args.resume, args.collect, args.threads)
             if r is None:
                 continue
-            row = {"M": M, "alpha": alpha, "alpha0": alpha, "gamma": r.gamma,
-                   "gamma_err": r.gamma_err, "D0_star": r.D0_star, "D0_star_err": r.D0_star_err,
-                   "T": r.T, "a2": r.a2, "a2_intruder": r.a2_intruder,
-                   "zeta_star": r.zeta_star, "seed": seed, **theory(M, alpha)}
-            rows.append(row)
+            rows.append({"M": M, "alpha": alpha, "alpha0": alpha, **measured_row(r, seed),
+                         **theory(M, alpha)})
             scenes[sc["name"]] = sc
             write(rows, scenes, Path(args.data))
-            print(f"M={M:g} alpha={alpha:g}: gamma={r.gamma:.5f}±{r.gamma_err:.2g} "
-                  f"D0*={r.D0_star:.5f}±{r.D0_star_err:.2g} ({time.time() - t0:.0f} s)",
-                  flush=True)
+            report(f"M={M:g} alpha={alpha:g}", r, t0)
     return 0
 
 
