@@ -1,7 +1,7 @@
 """Benchmark: DSMC throughput, kernel vs NumPy baseline, and scaling with N and threads.
 
     python -m tools.bench_dsmc [--particles N] [--seconds S] [--sizes N1,N2,...] [--no-compile]
-                               [--scaling-only]
+                               [--scaling-only] [--repeats K]
 
 1. For each scene (the paper's heated dense point with D0 observed, the same for gamma
    only, and an elastic free gas without thermostat) the kernel and the vectorized-NumPy
@@ -13,7 +13,9 @@
    on one thread and on two; whole blocks are timed (regroup, advance, sync, drift
    removal, sample). Printed: the rates, new(N)/new(smallest N) per core, the
    speed-up from 1 to 2 threads, and the wall time of each phase of a block at the
-   largest N on 1 and 2 threads.
+   largest N on 1 and 2 threads. Each figure is the median of K interleaved repeats with
+   its [min, max]: on a shared (virtual) host single timings swing by up to 2x, and the
+   CPU time stolen by the hypervisor during the table is printed.
 3. Hardware references: a STREAM-like copy (memory bandwidth) and a register-only loop
    on 1 and 2 threads -- what two cores of the machine can give.
 4. The JIT compile time of the kernel, cold (empty GRANSEG_CACHE) and cached.
@@ -84,27 +86,40 @@ def kernel_rate(scene: dict, seconds: float) -> float:
 TS_KEYS = (*TS_SCALARS, "msd")
 
 
-def block_rate(scene: dict, threads: int, seconds: float,
-               clock: "dict[str, float] | None" = None) -> tuple[float, float]:
-    """(collisions per wall-second, per CPU-second) of whole blocks on `threads` threads;
-    clock, if given, receives the wall seconds per block of each phase (run.run_block)."""
-    sc = load_scene(scene)
-    su, spec = setup(sc), spec_for(sc)
-    st = initial_state(sc, su)
-    k, work = load(spec), Workspace(st["gas"], su)
-    sampler, ts = Sampler(sc, su, spec, st["intr"].shape[0]), {k: [] for k in TS_KEYS}
-    with use_threads(threads):
-        run_block(k, st, su, spec, work, sampler, ts)  # warm-up (and compile)
-        c0, w0, p0 = _collisions(st), time.perf_counter(), time.process_time()
-        blocks, laps = 0, {}
-        while blocks < 2 or time.perf_counter() - w0 < seconds:
-            run_block(k, st, su, spec, work, sampler, ts, laps)
-            blocks += 1
-        wall, cpu = time.perf_counter() - w0, time.process_time() - p0
-    if clock is not None:
-        clock.update({ph: v / blocks for ph, v in laps.items()}, block=wall / blocks)
-    c = _collisions(st) - c0
-    return c / wall, c / cpu
+class BlockTimer:
+    """One scene's state, kept across timings: whole blocks (run.run_block) timed on a
+    given thread count, so that repeats can be interleaved without new warm-ups."""
+
+    def __init__(self, scene: dict) -> None:
+        sc = load_scene(scene)
+        self.su, self.spec = setup(sc), spec_for(sc)
+        self.st = initial_state(sc, self.su)
+        self.k, self.work = load(self.spec), Workspace(self.st["gas"], self.su)
+        self.sampler = Sampler(sc, self.su, self.spec, self.st["intr"].shape[0])
+        self.ts = {k: [] for k in TS_KEYS}
+        self._block()  # warm-up (and compile)
+
+    def _block(self, laps: "dict[str, float] | None" = None) -> None:
+        run_block(self.k, self.st, self.su, self.spec, self.work, self.sampler, self.ts, laps)
+        for v in self.ts.values():
+            v.clear()
+
+    def rate(self, threads: int, seconds: float,
+             clock: "dict[str, float] | None" = None) -> tuple[float, float]:
+        """(collisions per wall-second, per CPU-second) of whole blocks on `threads`
+        threads, >= 2 blocks and >= `seconds`; clock, if given, receives the wall seconds
+        per block of each phase."""
+        with use_threads(threads):
+            c0, w0, p0 = _collisions(self.st), time.perf_counter(), time.process_time()
+            blocks, laps = 0, {}
+            while blocks < 2 or time.perf_counter() - w0 < seconds:
+                self._block(laps)
+                blocks += 1
+            wall, cpu = time.perf_counter() - w0, time.process_time() - p0
+        if clock is not None:
+            clock.update({ph: v / blocks for ph, v in laps.items()}, block=wall / blocks)
+        c = _collisions(self.st) - c0
+        return c / wall, c / cpu
 
 
 def scaling_scene(n: int, group_size: int) -> dict:
@@ -116,33 +131,73 @@ def scaling_scene(n: int, group_size: int) -> dict:
 PHASES = ("regroup", "advance", "sync", "observe", "python", "block")
 
 
-def scaling(sizes: list[int], seconds: float) -> None:
+def _cpu_ticks() -> "np.ndarray | None":
+    """Aggregate CPU ticks (user, nice, system, idle, iowait, irq, softirq, steal), Linux."""
+    try:
+        with open("/proc/stat") as f:
+            return np.array(f.readline().split()[1:9], dtype=float)
+    except (OSError, ValueError):
+        return None
+
+
+def _spread(x: list[float]) -> str:
+    """median [min, max]"""
+    return f"{np.median(x):8.3g} [{min(x):.3g}, {max(x):.3g}]"
+
+
+def scaling(sizes: list[int], seconds: float, repeats: int) -> dict[str, float]:
+    """The scaling table: for each N the old kernel (1 thread) and the new (1 and 2
+    threads), every state kept alive and timed `repeats` times, interleaved so that a slow
+    spell of the host hits the compared timings alike: in each repeat the new kernel on 1
+    then 2 threads at every N, then the old kernel at every N. Medians with [min, max];
+    the 1 -> 2 speed-up and the rate kept at the largest N are medians of per-repeat
+    ratios of timings taken seconds apart. Returns the headline figures."""
     from granseg.dsmc.scene import DEFAULTS
 
     S = DEFAULTS["budget"]["group_size"]
     print(f"\n# scaling, heated dense with D0 (M=2, alpha=0.8): collisions/s per core of whole "
           f"blocks; new: groups of ~{S} gas particles (+ their intruders)")
-    print("# per core = collisions / (wall time x threads); in () per CPU-second of the process")
-    print(f"{'N per species':>13s} {'old, 1 thread':>22s} {'new, 1 thread':>22s} "
-          f"{'new, 2 threads':>22s} {'new/old':>8s} {'1->2 thr':>8s}")
-    ref = None
+    print(f"# per core = collisions / (wall time x threads); {repeats} interleaved repeats of "
+          f">= {seconds:g} s each: median [min, max]")
+    print(f"{'N per species':>13s} {'old, 1 thread':>26s} {'new, 1 thread':>26s} "
+          f"{'new, 2 threads':>26s} {'1->2 threads':>24s}")
     laps = {1: {}, 2: {}}
+    old = {n: BlockTimer(scaling_scene(n, 0)) for n in sizes}
+    new = {n: BlockTimer(scaling_scene(n, S)) for n in sizes}
+    r_old, r1, r2 = ({n: [] for n in sizes} for _ in range(3))
+    ticks0 = _cpu_ticks()
+    for _ in range(repeats):
+        for n in sizes:
+            last = n == sizes[-1]
+            r1[n].append(new[n].rate(1, seconds, laps[1] if last else None)[0])
+            r2[n].append(new[n].rate(2, seconds, laps[2] if last else None)[0] / 2)
+        for n in sizes:
+            r_old[n].append(old[n].rate(1, seconds)[0])
+    del old, new
+    out = {}
     for n in sizes:
-        old = block_rate(scaling_scene(n, 0), 1, seconds)
-        new1 = block_rate(scaling_scene(n, S), 1, seconds, laps[1])
-        new2 = block_rate(scaling_scene(n, S), 2, seconds, laps[2])
-        ref = ref or new1[0]
-        cell = lambda r, t: f"{r[0] / t:9.3g} ({r[1]:9.3g})"  # noqa: E731
-        print(f"{n:13d} {cell(old, 1):>22s} {cell(new1, 1):>22s} {cell(new2, 2):>22s} "
-              f"{new1[0] / old[0]:8.2f} {new2[0] / new1[0]:8.2f}", flush=True)
-    print(f"# new, 1 thread, at N = {sizes[-1]}: {new1[0] / ref:.0%} of its rate at N = {sizes[0]}")
-    print(f"# phases of a block at N = {sizes[-1]} (wall ms per block; python = the rest of "
-          "run_block)")
+        up = [2 * b / a for a, b in zip(r1[n], r2[n])]
+        out[f"speedup_{n}"] = float(np.median(up))
+        print(f"{n:13d} {_spread(r_old[n]):>26s} {_spread(r1[n]):>26s} {_spread(r2[n]):>26s} "
+              f"{_spread(up):>24s}", flush=True)
+    kept = [b / a for a, b in zip(r1[sizes[0]], r1[sizes[-1]])]
+    out["retention"] = keep = float(np.median(kept))
+    print(f"# new, 1 thread, at N = {sizes[-1]}: {keep:.0%} [{min(kept):.0%}, {max(kept):.0%}] of "
+          f"its rate at N = {sizes[0]} (per-repeat ratios)")
+    ticks1 = _cpu_ticks()
+    if ticks0 is not None and ticks1 is not None:
+        dt = ticks1 - ticks0
+        out["steal"] = dt[7] / dt.sum()
+        print(f"# CPU time stolen by the hypervisor during the table: {out['steal']:.1%} "
+              f"(idle {dt[3] / dt.sum():.1%}); load average now {os.getloadavg()[0]:.2f}")
+    print(f"# phases of a block at N = {sizes[-1]}, last repeat (wall ms per block; python = "
+          "the rest of run_block)")
     print(f"{'threads':>8s} " + " ".join(f"{ph:>9s}" for ph in PHASES))
     for t in (1, 2):
         print(f"{t:8d} " + " ".join(f"{1e3 * laps[t].get(ph, 0.0):9.1f}" for ph in PHASES))
     print(f"{'1->2 thr':>8s} " + " ".join(
         f"{laps[1][ph] / laps[2][ph]:9.2f}" if laps[2].get(ph) else f"{'':9s}" for ph in PHASES))
+    return out
 
 
 @njit(parallel=True)
@@ -257,6 +312,8 @@ def main(argv=None) -> int:
     ap.add_argument("--seconds", type=float, default=3.0, help="timing per measurement")
     ap.add_argument("--sizes", default="20000,200000,2000000",
                     help="particle numbers per species for the scaling table (comma-separated)")
+    ap.add_argument("--repeats", type=int, default=5,
+                    help="interleaved repeats of each scaling measurement (median reported)")
     ap.add_argument("--no-compile", action="store_true")
     ap.add_argument("--scaling-only", action="store_true",
                     help="only the scaling table, its phases and the hardware references")
@@ -291,12 +348,17 @@ def main(argv=None) -> int:
         print(f"{'homogeneous kernel, Enskog, phi = 0.1, omega = 2, M = 2.5':55s} {hd:14.3g}")
         print(f"{'Enskog slab kernel, same point (fig3 scene, 120 cells)':55s} {es:14.3g} "
               f"{'':13s} {es / hd:7.2f} (Enskog slab / homogeneous)")
-    scaling([int(x) for x in args.sizes.split(",")], args.seconds)
+    sizes = [int(x) for x in args.sizes.split(",")]
+    head = scaling(sizes, args.seconds, args.repeats)
     hardware_references(args.seconds)
     if not (args.no_compile or args.scaling_only):
         (cw, cc), (hw, hc) = compile_times()
         print(f"JIT (import + render + compile + tiny run): cold cache {cw:.1f} s wall / "
               f"{cc:.1f} s CPU; cached {hw:.1f} s wall / {hc:.1f} s CPU")
+    ups = [head[f"speedup_{n}"] for n in sizes]
+    print(f"# targets: 1 -> 2 threads >= 1.7x at every N: min of medians {min(ups):.2f}x "
+          f"({'met' if min(ups) >= 1.7 else 'NOT met'}); rate kept at N = {sizes[-1]} >= 80 %: "
+          f"{head['retention']:.0%} ({'met' if head['retention'] >= 0.8 else 'NOT met'})")
     return 0
 
 
