@@ -293,6 +293,79 @@ def test_enskog_conductivity_is_chapman_cowlings():
     assert enskog_conductivity(np.array([0.0]))[0] == pytest.approx(0.6778, abs=1e-4)
 
 
+def _f1_transfer_and_kinetic_flux(p: int, n: int = 6, nmu: int = 4, nphi: int = 8):
+    """(collisional, kinetic) z-heat flux carried by f^(1) = f0 S^(p)(v^2) v_z (T = 1/2,
+    m = 1, f0 = exp(-v^2)/pi^(3/2)), per chi n sigma^3 n: the collisional one
+    int f^(1)(v1) f0(v2) int_{g.e > 0} (g.e)^2 (G.e) e_z de (energy (g.e)(G.e) moved over
+    sigma e, G = (v1 + v2)/2; the f0 f^(1) term equals the f^(1) f0 one), the kinetic one
+    int f^(1) v^2/2 v_z. Gauss-Hermite in v1, v2 (n nodes: exact for these polynomial
+    integrands up to p = 3) and the hemisphere g.e > 0 by Gauss-Legendre in cos(angle to g)
+    times the trapezoid rule around g, both exact for a degree-4 polynomial in e."""
+    from scipy.special import eval_genlaguerre
+
+    x, w = np.polynomial.hermite.hermgauss(n)
+    X = np.stack(np.meshgrid(*[x] * 6, indexing="ij"), -1).reshape(-1, 6)
+    W = np.prod(np.stack(np.meshgrid(*[w] * 6, indexing="ij"), -1).reshape(-1, 6), 1) / math.pi ** 3
+    v1, v2 = X[:, :3], X[:, 3:]
+    g, G = v1 - v2, 0.5 * (v1 + v2)
+    gn = np.linalg.norm(g, axis=1)
+    a = g / np.maximum(gn, 1e-300)[:, None]
+    a[gn == 0] = (0.0, 0.0, 1.0)  # g = 0: the integrand vanishes, any frame
+    b = np.cross(a, np.where(np.abs(a[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]]))
+    b /= np.linalg.norm(b, axis=1)[:, None]
+    c = np.cross(a, b)
+    mu, wm = np.polynomial.legendre.leggauss(nmu)
+    transfer = np.zeros(len(W))
+    for m_, wm_ in zip(0.5 * (mu + 1.0), 0.5 * wm):
+        s = math.sqrt(1.0 - m_ * m_)
+        for f in 2.0 * math.pi * np.arange(nphi) / nphi:
+            e = m_ * a + s * math.cos(f) * b + s * math.sin(f) * c
+            transfer += (wm_ * 2.0 * math.pi / nphi * (m_ * gn) ** 2
+                         * np.einsum("ij,ij->i", G, e) * e[:, 2])
+    u = np.einsum("ij,ij->i", v1, v1)
+    f1 = eval_genlaguerre(p, 1.5, u) * v1[:, 2]
+    return float(np.sum(W * f1 * transfer)), float(np.sum(W * f1 * 0.5 * u * v1[:, 2]))
+
+
+def test_f1_collisional_transfer_reads_the_first_sonine_coefficient_only():
+    """Why the dilute higher-Sonine factor K multiplies the f^(1) collisional transfer exactly
+    at every density: the energy f^(1) carries across a plane in collisions is, per
+    chi n sigma^3, exactly 2 pi/5 times its kinetic flux for the first Sonine polynomial
+    (i.e. 3/5 y x the kinetic flux, y = 4 phi chi = (2 pi/3) n sigma^3 chi: the (1 + 3/5 y)
+    of kappa_E's second factor), and exactly 0 for S^(2), S^(3) (the hemisphere integral of
+    the even degree-4 e-polynomial is a cubic polynomial in v1, v2). Computed here by
+    quadrature of the definition, independent of Chapman & Cowling."""
+    qc1, qk1 = _f1_transfer_and_kinetic_flux(1)
+    assert qc1 / qk1 == pytest.approx(2.0 * math.pi / 5.0, rel=1e-10)
+    assert qk1 == pytest.approx(-5.0 / 8.0, rel=1e-12)
+    for p in (2, 3):
+        qc, qk = _f1_transfer_and_kinetic_flux(p)
+        assert abs(qc) < 1e-12 * abs(qc1) and abs(qk) < 1e-12 * abs(qk1)
+
+
+def test_enskog_kinetic_part_has_the_dilute_sonine_convergence():
+    """The gas's own order-N Galerkin problem (derivations.higher_sonine, elastic, its
+    collisional-transfer sources derived there): the heat-flux coefficient g_1 at phi = 0.1,
+    0.2 over the dilute one is (1 + 3/5 y)/chi exactly at the orders N = 2 and 4, so the
+    kinetic part of kappa_E converges with the dilute factor (whose sequence, 45/44 at N = 3
+    rising to 1.02520 at N = 6, is test_higher_sonine's: K = 1.0252)."""
+    import sympy as sp
+
+    from derivations import higher_sonine as hs
+
+    def g1(N, ph):
+        ph = sp.Rational(ph)
+        c = (1 - ph / 2) / (1 - ph) ** 3
+        dc = sp.diff((1 - hs.phi / 2) / (1 - hs.phi) ** 3, hs.phi).subs(hs.phi, ph)
+        at = {hs.alpha: 1, hs.chi: c, hs.phi: ph, hs.dchi: dc}
+        return hs.gas_distortions(N, sp.Integer(3), at)["A"][0]
+
+    for ph in (sp.Rational(1, 10), sp.Rational(1, 5)):
+        c = (1 - ph / 2) / (1 - ph) ** 3
+        for N in (2, 4):
+            assert sp.simplify(g1(N, ph) / g1(N, 0) - (1 + 12 * ph * c / 5) / c) == 0
+
+
 #: (phi, gas particles, dt, the alternative conductivity the measurement must exclude):
 #: "kinetic" = (1 + 3/5 y)/chi x dilute (no collisional transfer), "f1" = everything but
 #: the Maxwellian's collisional transfer 32/(25 pi) y^2/chi (19 % at phi = 0.2).
