@@ -4,6 +4,7 @@ equilibrium of the Enskog-Lorentz equation the slab simulates (docs/FINDINGS.md 
     python -m tools.enskog_tracer_equilibrium [--phi 0.1] [--g 0.3] [--omega 2] [--M 1]
         [--contact0 0.5|consistent] [--length 10] [--dilute] [--dt 0.01]
         [--cells-per-lambda 4] [--equilibration 40] [--duration 40] [--seed 5]
+        [--periodic] [--replicas K]
 
 Walls at T = 1/2, gravity g along -z, no thermostat. At equilibrium the tracer's
 collisions with the gas balance its weight and its density gradient:
@@ -20,7 +21,12 @@ Printed, over the bulk (2 sigma12 from each wall):
 * gas ratio: the fitted slope of the measured ln n against the closures' hydrostatic
   prediction d ln n/dz = -g/(T (1 + K1 (chi + phi dchi/dphi / 2))), K1 = 2^d phi
   (d(p/nT)/dn, the isothermal compressibility of the equation of state of (7.2));
-* T0/T, the tracer's temperature ratio in the bulk (1 at equilibrium).
+* T0/T, the tracer's temperature ratio in the bulk (1 at equilibrium): the ratio of the
+  cells' plain means and (``T0_over_T_weighted``) of their tracer-weighted means.
+
+With ``--g 0`` (walls at one temperature, no gravity) or ``--periodic`` (no walls, no
+gravity) only T and T0/T are printed: they separate what the walls, gravity and the
+collisions do to T0/T.
 """
 from __future__ import annotations
 
@@ -35,9 +41,10 @@ import numpy as np
 def scene(phi: float = 0.1, g: float = 0.3, omega: float = 2.0, M: float = 1.0,
           contact0: Any = 0.5, length: float = 10.0, dilute: bool = False, dt: float = 0.01,
           cells_per_lambda: float = 4.0, equilibration: float = 40.0,
-          duration: float = 40.0, seed: int = 5) -> dict[str, Any]:
+          duration: float = 40.0, seed: int = 5, periodic: bool = False) -> dict[str, Any]:
     """The tracer-equilibrium slab: elastic gas and tracer between walls at T = 1/2 under
-    gravity g, 400 gas particles and 800 tracers per lambda_ref of length."""
+    gravity g, 400 gas particles and 800 tracers per lambda_ref of length (periodic: the
+    same box with z periodic, no walls and no gravity)."""
     L = length
     sc = {"name": "tracer_equilibrium",
             "system": {"d": 3, "phi": phi, "alpha": 1.0, "M": M, "omega": omega},
@@ -53,6 +60,10 @@ def scene(phi: float = 0.1, g: float = 0.3, omega: float = 2.0, M: float = 1.0,
                        "checkpoint_every": 1e9}}
     if dilute:  # the enskog table belongs to the dense slab only
         del sc["enskog"]
+    if periodic:
+        sc["geometry"]["kind"] = "periodic"
+        sc["field"]["g"] = 0.0
+        del sc["walls"]
     return sc
 
 
@@ -85,6 +96,12 @@ def analyse(sc: dict[str, Any], pr: dict[str, np.ndarray]) -> dict[str, float]:
     idx = np.flatnonzero((z > 2 * s12) & (z < L * lam - 2 * s12)) if dense else \
         np.arange(len(z))
     T = float(np.mean(pr["T"][idx]))
+    # T0/T of the cells' means (as printed since F17) and of the tracer-weighted means
+    ratios = {"T0_over_T": float(np.mean(pr["T0"][idx]) / T),
+              "T0_over_T_weighted": float(np.sum(pr["n0"][idx] * pr["T0"][idx])
+                                          / np.sum(pr["n0"][idx] * pr["T"][idx]))}
+    if g == 0.0:  # no stratification: only the temperatures mean anything
+        return {"T": T, **ratios}
     n = pr["n"][idx]
     zb = z[idx]
     y = np.log(pr["n0"][idx] / n)
@@ -118,8 +135,7 @@ def analyse(sc: dict[str, Any], pr: dict[str, np.ndarray]) -> dict[str, float]:
     cub = np.polynomial.polynomial.Polynomial.fit(zb, np.log(n), 3, w=np.sqrt(wn))
     pred_s = predicted(np.exp(cub(zb)))
     gas = np.concatenate([[0.0], np.cumsum(-g / T * dz / (1.0 + G))])
-    out = {"phi_bulk": float(phi * n.mean()), "T": T,
-           "T0_over_T": float(np.mean(pr["T0"][idx]) / T),
+    out = {"phi_bulk": float(phi * n.mean()), "T": T, **ratios,
            "predicted_change": float(pred[-1] - pred[0]),
            "theory_ratio": _slope_ratio(pred, y, w),
            "theory_ratio_smooth_n": _slope_ratio(pred_s, y, w),
@@ -151,6 +167,8 @@ def main(argv=None) -> int:
     ap.add_argument("--equilibration", type=float, default=40.0)
     ap.add_argument("--duration", type=float, default=40.0)
     ap.add_argument("--seed", type=int, default=5)
+    ap.add_argument("--periodic", action="store_true",
+                    help="z periodic: no walls, no gravity (T0/T of the collisions alone)")
     ap.add_argument("--replicas", type=int, default=1,
                     help="independent runs (seeds seed, seed+1, ...): mean +- their scatter")
     a = ap.parse_args(argv)
@@ -158,7 +176,7 @@ def main(argv=None) -> int:
     rows = []
     for k in range(a.replicas):
         sc = scene(a.phi, a.g, a.omega, a.M, c0, a.length, a.dilute, a.dt,
-                   a.cells_per_lambda, a.equilibration, a.duration, a.seed + k)
+                   a.cells_per_lambda, a.equilibration, a.duration, a.seed + k, a.periodic)
         rows.append(analyse(sc, simulate(sc, progress=False).profiles))
         print(f"seed {a.seed + k}: " + " ".join(f"{q} = {v:.4f}" for q, v in rows[-1].items()),
               flush=True)
