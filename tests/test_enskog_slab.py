@@ -372,10 +372,12 @@ def test_enskog_kinetic_part_has_the_dilute_sonine_convergence():
 FOURIER = [(0.1, 8000, 0.02, "kinetic"), (0.2, 6000, 0.015, "f1")]
 
 
-def fourier(phi, N, dt, tprod, seed=31):
+def fourier(phi, N, dt, tprod, seed=31, length=20.0, equilibration=8.0):
+    """Check 3's Fourier flow: walls 1/0.25, length/lambda_ref with 3 cells per lambda_ref."""
     return simulate(slab("fourier", {"phi": phi, "alpha": 1.0},
-                         {"kind": "slab", "length": 20.0, "cells": 60, "bulk_margin": 3.0},
-                         {"particles": N, "intruders": 0, "equilibration": 8.0,
+                         {"kind": "slab", "length": length, "cells": int(3 * length),
+                          "bulk_margin": 3.0},
+                         {"particles": N, "intruders": 0, "equilibration": equilibration,
                           "duration": tprod, "seed": seed, "dt": dt},
                          effects={"thermostat": False}, walls={"T_bottom": 1.0, "T_top": 0.25},
                          observe=False), progress=False)
@@ -392,10 +394,12 @@ def alternative(kind, phi):
 
 @pytest.mark.parametrize("phi,N,dt,excluded", FOURIER)
 def test_fourier_flow_conductivity_and_wall_heat(phi, N, dt, excluded):
-    """(3) Elastic dense Fourier flow (walls 1/0.25, lambda |d ln T/dz| <= 0.08): the
-    conductivity measured from the heat flux over the bulk temperature profile, at the local
-    phi(z) and chi(z) (SlabResult.kappa_enskog_ratio), is the Enskog value
-    (enskog_conductivity) within 3.5 errors (errors < 5 %), and the alternative without
+    """(3) Elastic dense Fourier flow (walls 1/0.25, L = 20 lambda_ref,
+    lambda |d ln T/dz| <= 0.08): the conductivity measured from the heat flux over the bulk
+    temperature profile, at the local phi(z) and chi(z) (SlabResult.kappa_enskog_ratio), is
+    the Enskog value (enskog_conductivity: first order in the gradients) within 3.5 errors
+    (errors < 5 %; at this gradient the flux lies ~1.2 % below first order, 0.6 % in the
+    dilute gas, docs/FINDINGS.md F16, far below this resolution), and the alternative without
     (part of) the collisional transfer is excluded by > 3.5 errors. Energy bookkeeping: the
     energy the bottom wall gives, the energy the top wall takes and the energy crossing the
     bulk planes (kinetic + collisional) per unit area and time agree to within the bound on
@@ -418,12 +422,22 @@ def test_fourier_flow_conductivity_and_wall_heat(phi, N, dt, excluded):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("phi,N,dt", [(0.1, 20000, 0.02), (0.2, 20000, 0.015)])
+@pytest.mark.parametrize("phi,N,dt", [(0.1, 40000, 0.02), (0.2, 40000, 0.015)])
 def test_fourier_flow_conductivity_long(phi, N, dt):
-    """(3), long (~5 CPU-min): 200/nu, errors ~1 %: the Enskog conductivity within 3.5
-    errors, and at phi = 0.2 the alternative without the Maxwellian's collisional transfer
-    excluded."""
-    r = fourier(phi, N, dt, 200.0, seed=41)
+    """(3), long (~3.5 CPU-min): L = 40 lambda_ref (120 cells, 40 000 particles, 30/nu +
+    200/nu), errors ~1 %: the Enskog conductivity within 3.5 errors, and at phi = 0.2 the
+    alternative without the Maxwellian's collisional transfer excluded.
+
+    The reference is exact Enskog theory at first order in the gradients (Navier-Stokes;
+    its only truncation, the dilute higher-Sonine factor 1.0252, is 2e-5 from converged).
+    The next heat flux at rest is of relative order (gradient)^2 (super-Burnett, and in the
+    dense gas the collisional transfer's nonlocality over sigma): in the 20 lambda_ref slab
+    of the default test (lambda |d ln T/dz| <= 0.075) the flux is 0.6 +- 0.15 % (dilute)
+    and 1.2 +- 0.1 % (phi = 0.1) below first order, at half that gradient (this slab,
+    <= 0.042) it is not resolved (dilute 1.000 +- 0.005, 0.999 +- 0.004):
+    docs/FINDINGS.md F16, tools/enskog_fourier. Measured at seed 41: 1.0038 +- 0.0101
+    (phi = 0.1), 0.9959 +- 0.0070 (phi = 0.2)."""
+    r = fourier(phi, N, dt, 200.0, seed=41, length=40.0, equilibration=30.0)
     ratio, err = r.kappa_enskog_ratio, r.kappa_enskog_ratio_err
     assert err < 0.015
     assert abs(ratio - 1.0) < 3.5 * err, (ratio, err)

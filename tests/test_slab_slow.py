@@ -4,8 +4,10 @@
     spheres. First approximation kappa_1 = (75/64) (k/sigma^2) (kT/(pi m))^(1/2) (C&C ch. 10);
     the Sonine series converges to kappa = 1.02522 kappa_1 (C&C table; the second
     approximation gives 1.025), so the higher orders are a +2.5 % correction. The DSMC's own
-    cell-size error is ~ (32/225)(dz/lambda)^2 (Alexander, Garcia & Alder 1998), 0.6 % at
-    dz = lambda/5 (cold side), the time-step error ~0.1 % at c dt/lambda = 0.1.
+    cell-size error is ~ (32/(225 pi))(dz/lambda)^2 (Alexander, Garcia & Alder 1998), 0.2 % at
+    dz = lambda/5 (cold side; the in-cell transfer it comes from is seen at that size as the
+    cell sample's flux falling 0.5 % short of the crossings at dz = lambda/3, 0.1 % at
+    lambda/6: docs/FINDINGS.md F16), the time-step error ~0.1 % at c dt/lambda = 0.1.
 (3) Elastic light tracer, no thermostat, from two starting profiles either side of the
     answer (Lambda_start = 0 and 2 Lambda[6]): both end at the converged Sonine value (order 6,
     the classical rigid-sphere tracer value), with errors small enough to exclude the second

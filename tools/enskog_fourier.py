@@ -4,12 +4,15 @@ at a time.
 
     python -m tools.enskog_fourier [--variants base,dilute,...] [--out PATH] [--list]
 
-Variants (VARIANTS; "base" is the long slow test's run at phi = 0.1: L = 20 lambda_ref,
+Variants (VARIANTS; "base" is the former slow test's run at phi = 0.1: L = 20 lambda_ref,
 60 cells, walls 1/0.25, 20 000 particles, dt = 0.02/nu, 8/nu + 200/nu, seed 41): the time
-step, the cell size, the particles per cell, the slab length (the gradient) halved once, the
-dilute slab (Boltzmann collisions) in the same geometry, and phi = 0.2. Every run appends a
-row (scene, seed, cost) to PATH (default granseg/data/enskog_fourier.json) when it ends; a
-variant already there is not re-run (resumable by variant).
+step, the cell size, the particles per cell, the slab length halved or doubled once, other
+seeds, the dilute slab (Boltzmann collisions) in the same geometry with the same knobs and
+with the wall temperature ratio halved (T_top = 0.5: the gradient halved at the same L), and
+phi = 0.2. "length_double" and "phi02_length_double" are the slow test's runs now. Every
+run appends a row (scene, seed, cost, the bulk profiles) to PATH (default
+granseg/data/enskog_fourier.json) when it ends; a variant already there is not re-run
+(resumable by variant). Findings: docs/FINDINGS.md F16.
 
 Each row holds, over the run's bulk (bulk_margin = 3 wall-cell mean free paths):
 * ``ratio``: measured over Enskog conductivity at the local phi(z), chi(z)
@@ -22,7 +25,11 @@ Each row holds, over the run's bulk (bulk_margin = 3 wall-cell mean free paths):
   lambda |d ln T/dz| grows towards the hot wall; a Knudsen layer shows at both ends);
 * ``margins``: the ratio with the bulk cut 3, 4.5, 6 and 9 wall-cell mean free paths from
   the walls. Sub-range errors are propagated from the cells' temperature errors (the flux's
-  own error is common to all and small).
+  own error is common to all and small);
+* ``snapshot_timing_offset``: the predicted (q_snapshot - q_crossing)/q_planes =
+  -(5/4) dt d(n T^2)/dz / q_planes of a kinetic flux sampled after the free flight rather
+  than during it, and the kinetic and collisional ratios with q_snapshot corrected by it
+  (``*_timed``; rows made before this field was added lack it).
 """
 from __future__ import annotations
 
@@ -39,7 +46,7 @@ import numpy as np
 LAM_REF = 1.0 / (math.sqrt(2.0) * math.pi)  # lambda_ref in the kernel's length unit
 #: The long check's run (tests/test_enskog_slab.py, test_fourier_flow_conductivity_long).
 BASE = {"phi": 0.1, "length": 20.0, "cells": 60, "particles": 20000, "dt": 0.02,
-        "equilibration": 8.0, "duration": 200.0, "seed": 41, "dense": True}
+        "equilibration": 8.0, "duration": 200.0, "seed": 41, "dense": True, "T_top": 0.25}
 #: name -> changes to BASE
 VARIANTS: dict[str, dict[str, Any]] = {
     "base": {},
@@ -50,6 +57,24 @@ VARIANTS: dict[str, dict[str, Any]] = {
     "length_double": {"length": 40.0, "cells": 120, "particles": 40000, "equilibration": 30.0},
     "dilute_length_double": {"phi": 0.0, "dense": False, "length": 40.0, "cells": 120,
                              "particles": 40000, "equilibration": 30.0},
+    "base_seed42": {"seed": 42},
+    "base_seed43": {"seed": 43},
+    "dilute_long": {"phi": 0.0, "dense": False, "duration": 2000.0, "seed": 42},
+    "length_double_long": {"length": 40.0, "cells": 120, "particles": 40000,
+                           "equilibration": 30.0, "duration": 800.0, "seed": 42},
+    "dilute_cells_double_long": {"phi": 0.0, "dense": False, "cells": 120, "duration": 2000.0,
+                                 "seed": 42},
+    "dilute_dt_half_long": {"phi": 0.0, "dense": False, "dt": 0.01, "duration": 2000.0,
+                            "seed": 42},
+    "dilute_gradient_half_long": {"phi": 0.0, "dense": False, "T_top": 0.5, "duration": 2000.0,
+                                  "seed": 42},
+    "dilute_length_double_long": {"phi": 0.0, "dense": False, "length": 40.0, "cells": 120,
+                                  "particles": 40000, "equilibration": 30.0,
+                                  "duration": 1000.0, "seed": 42},
+    "dilute_long_seed43": {"phi": 0.0, "dense": False, "duration": 2000.0, "seed": 43},
+    "dilute_dt_half_long_seed43": {"phi": 0.0, "dense": False, "dt": 0.01, "duration": 2000.0,
+                                   "seed": 43},
+    "dt_half_long": {"dt": 0.01, "duration": 800.0, "seed": 42},
     "phi02": {"phi": 0.2, "dt": 0.015},
     "phi02_length_double": {"phi": 0.2, "dt": 0.015, "length": 40.0, "cells": 120,
                             "particles": 40000, "equilibration": 30.0},
@@ -66,7 +91,7 @@ def scene(name: str, **kw: Any) -> dict[str, Any]:
             "observables": {"gamma": False},
             "geometry": {"kind": "slab", "length": p["length"], "cells": p["cells"],
                          "bulk_margin": 3.0},
-            "walls": {"T_bottom": 1.0, "T_top": 0.25},
+            "walls": {"T_bottom": 1.0, "T_top": p["T_top"]},
             "budget": {"particles": p["particles"], "intruders": 0, "dt": p["dt"],
                        "sample_every": 0.2, "equilibration": p["equilibration"],
                        "duration": p["duration"], "batches": 16, "seed": p["seed"],
@@ -119,17 +144,30 @@ def analyse(sc: dict[str, Any], res: Any) -> dict[str, Any]:
         return np.flatnonzero((z >= margin * lam[0]) & (z <= L - margin * lam[-1]))
 
     bulk = cells_within(3.0)
+    # the cells' kinetic flux is sampled after the free flight, the plane crossings during
+    # it: for a flight of dt, q_snapshot - q_crossing = -(dt/2) d/dz int v^2/2 v_z^2 f
+    # = -(5/4) dt d(n T^2)/dz (local Maxwellian); this is that offset over q_planes
+    zc = z[bulk] * LAM_REF
+    slope = float(np.polynomial.polynomial.polyfit(zc - zc.mean(),
+                                                   (pr["n"] * pr["T"] ** 2)[bulk], 1)[1])
+    timing = -1.25 * sc["budget"]["dt"] * slope / res.q_planes
     if phi > 0:
         ratio, err = res.kappa_enskog_ratio, res.kappa_enskog_ratio_err
     else:
         ce = float(parts(np.array([0.0]))[0][0])
         ratio, err = res.kappa / ce, res.kappa_err / ce
     thirds = np.array_split(bulk, 3)
+    kin = ratio_over(pr, phi, bulk, dz, "kinetic")[0]
+    coll = ratio_over(pr, phi, bulk, dz, "collisional")[0] if phi > 0 else math.nan
     return {
         "ratio": ratio, "ratio_err": err,
         "ratio_propagated_err": ratio_over(pr, phi, bulk, dz)[1],
-        "kinetic_ratio": ratio_over(pr, phi, bulk, dz, "kinetic")[0],
-        "collisional_ratio": ratio_over(pr, phi, bulk, dz, "collisional")[0] if phi > 0 else None,
+        "kinetic_ratio": kin,
+        "collisional_ratio": coll if phi > 0 else None,
+        "snapshot_timing_offset": timing,
+        "kinetic_ratio_timed": kin * (1.0 - timing * res.q_planes / res.q_snapshot),
+        "collisional_ratio_timed": coll * (1.0 + timing * res.q_planes
+                                           / (res.q_planes - res.q_snapshot)) if phi > 0 else None,
         "q_snapshot_over_planes": res.q_snapshot / res.q_planes,
         "q_snapshot_over_planes_err": math.hypot(res.q_snapshot_err, res.q_planes_err) / res.q_planes,
         "q_walls_over_planes": [res.q_wall_bottom / res.q_planes, res.q_wall_top / res.q_planes],
@@ -140,6 +178,8 @@ def analyse(sc: dict[str, Any], res: Any) -> dict[str, Any]:
         "phi_bulk": res.phi_bulk, "bulk": list(res.bulk), "lambda_grad_max": res.lambda_grad_max,
         "collisions": res.collisions, "exceedances": res.exceedances,
         "acceptance": res.acceptance,
+        "profiles": {k: [float(x) for x in pr[k]] for k in ("z", "n", "T", "T_err", "q_snapshot")}
+        | {"q_planes": [float(x) for x in pr["q_planes"]]},
     }
 
 

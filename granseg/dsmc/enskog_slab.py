@@ -105,7 +105,11 @@ def enskog_conductivity(phi: np.ndarray) -> np.ndarray:
     coefficient, so both take the dilute higher-Sonine factor K exactly. The last term is the
     collisional transfer carried by the local Maxwellian, free of any Sonine truncation.
     This is Chapman & Cowling 16.52, kappa = K kappa0 [1 + 6/5 y + 0.7575 y^2]/chi
-    (0.7575 = 9/25 + 32/(25 pi K)). d = 3."""
+    (0.7575 = 9/25 + 32/(25 pi K)). d = 3.
+
+    Approximation: exact Enskog theory (up to K's 2e-5) at first order in the gradients. A
+    Fourier flow at lambda |d ln T/dz| = eps carries a flux of relative order eps^2 below it:
+    0.6 % (dilute) and 1.2 % (phi = 0.1) at eps = 0.075 (docs/FINDINGS.md F16)."""
     ph = np.asarray(phi, float)
     chi, _ = contact_values(3, ph, 1.0)
     y = 4.0 * ph * chi
