@@ -293,16 +293,91 @@ def test_enskog_conductivity_is_chapman_cowlings():
     assert enskog_conductivity(np.array([0.0]))[0] == pytest.approx(0.6778, abs=1e-4)
 
 
+def _f1_transfer_and_kinetic_flux(p: int, n: int = 6, nmu: int = 4, nphi: int = 8):
+    """(collisional, kinetic) z-heat flux carried by f^(1) = f0 S^(p)(v^2) v_z (T = 1/2,
+    m = 1, f0 = exp(-v^2)/pi^(3/2)), per chi n sigma^3 n: the collisional one
+    int f^(1)(v1) f0(v2) int_{g.e > 0} (g.e)^2 (G.e) e_z de (energy (g.e)(G.e) moved over
+    sigma e, G = (v1 + v2)/2; the f0 f^(1) term equals the f^(1) f0 one), the kinetic one
+    int f^(1) v^2/2 v_z. Gauss-Hermite in v1, v2 (n nodes: exact for these polynomial
+    integrands up to p = 3) and the hemisphere g.e > 0 by Gauss-Legendre in cos(angle to g)
+    times the trapezoid rule around g, both exact for a degree-4 polynomial in e."""
+    from scipy.special import eval_genlaguerre
+
+    x, w = np.polynomial.hermite.hermgauss(n)
+    X = np.stack(np.meshgrid(*[x] * 6, indexing="ij"), -1).reshape(-1, 6)
+    W = np.prod(np.stack(np.meshgrid(*[w] * 6, indexing="ij"), -1).reshape(-1, 6), 1) / math.pi ** 3
+    v1, v2 = X[:, :3], X[:, 3:]
+    g, G = v1 - v2, 0.5 * (v1 + v2)
+    gn = np.linalg.norm(g, axis=1)
+    a = g / np.maximum(gn, 1e-300)[:, None]
+    a[gn == 0] = (0.0, 0.0, 1.0)  # g = 0: the integrand vanishes, any frame
+    b = np.cross(a, np.where(np.abs(a[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]]))
+    b /= np.linalg.norm(b, axis=1)[:, None]
+    c = np.cross(a, b)
+    mu, wm = np.polynomial.legendre.leggauss(nmu)
+    transfer = np.zeros(len(W))
+    for m_, wm_ in zip(0.5 * (mu + 1.0), 0.5 * wm):
+        s = math.sqrt(1.0 - m_ * m_)
+        for f in 2.0 * math.pi * np.arange(nphi) / nphi:
+            e = m_ * a + s * math.cos(f) * b + s * math.sin(f) * c
+            transfer += (wm_ * 2.0 * math.pi / nphi * (m_ * gn) ** 2
+                         * np.einsum("ij,ij->i", G, e) * e[:, 2])
+    u = np.einsum("ij,ij->i", v1, v1)
+    f1 = eval_genlaguerre(p, 1.5, u) * v1[:, 2]
+    return float(np.sum(W * f1 * transfer)), float(np.sum(W * f1 * 0.5 * u * v1[:, 2]))
+
+
+def test_f1_collisional_transfer_reads_the_first_sonine_coefficient_only():
+    """Why the dilute higher-Sonine factor K multiplies the f^(1) collisional transfer exactly
+    at every density: the energy f^(1) carries across a plane in collisions is, per
+    chi n sigma^3, exactly 2 pi/5 times its kinetic flux for the first Sonine polynomial
+    (i.e. 3/5 y x the kinetic flux, y = 4 phi chi = (2 pi/3) n sigma^3 chi: the (1 + 3/5 y)
+    of kappa_E's second factor), and exactly 0 for S^(2), S^(3) (the hemisphere integral of
+    the even degree-4 e-polynomial is a cubic polynomial in v1, v2). Computed here by
+    quadrature of the definition, independent of Chapman & Cowling."""
+    qc1, qk1 = _f1_transfer_and_kinetic_flux(1)
+    assert qc1 / qk1 == pytest.approx(2.0 * math.pi / 5.0, rel=1e-10)
+    assert qk1 == pytest.approx(-5.0 / 8.0, rel=1e-12)
+    for p in (2, 3):
+        qc, qk = _f1_transfer_and_kinetic_flux(p)
+        assert abs(qc) < 1e-12 * abs(qc1) and abs(qk) < 1e-12 * abs(qk1)
+
+
+def test_enskog_kinetic_part_has_the_dilute_sonine_convergence():
+    """The gas's own order-N Galerkin problem (derivations.higher_sonine, elastic, its
+    collisional-transfer sources derived there): the heat-flux coefficient g_1 at phi = 0.1,
+    0.2 over the dilute one is (1 + 3/5 y)/chi exactly at the orders N = 2 and 4, so the
+    kinetic part of kappa_E converges with the dilute factor (whose sequence, 45/44 at N = 3
+    rising to 1.02520 at N = 6, is test_higher_sonine's: K = 1.0252)."""
+    import sympy as sp
+
+    from derivations import higher_sonine as hs
+
+    def g1(N, ph):
+        ph = sp.Rational(ph)
+        c = (1 - ph / 2) / (1 - ph) ** 3
+        dc = sp.diff((1 - hs.phi / 2) / (1 - hs.phi) ** 3, hs.phi).subs(hs.phi, ph)
+        at = {hs.alpha: 1, hs.chi: c, hs.phi: ph, hs.dchi: dc}
+        return hs.gas_distortions(N, sp.Integer(3), at)["A"][0]
+
+    for ph in (sp.Rational(1, 10), sp.Rational(1, 5)):
+        c = (1 - ph / 2) / (1 - ph) ** 3
+        for N in (2, 4):
+            assert sp.simplify(g1(N, ph) / g1(N, 0) - (1 + 12 * ph * c / 5) / c) == 0
+
+
 #: (phi, gas particles, dt, the alternative conductivity the measurement must exclude):
 #: "kinetic" = (1 + 3/5 y)/chi x dilute (no collisional transfer), "f1" = everything but
 #: the Maxwellian's collisional transfer 32/(25 pi) y^2/chi (19 % at phi = 0.2).
 FOURIER = [(0.1, 8000, 0.02, "kinetic"), (0.2, 6000, 0.015, "f1")]
 
 
-def fourier(phi, N, dt, tprod, seed=31):
+def fourier(phi, N, dt, tprod, seed=31, length=20.0, equilibration=8.0):
+    """Check 3's Fourier flow: walls 1/0.25, length/lambda_ref with 3 cells per lambda_ref."""
     return simulate(slab("fourier", {"phi": phi, "alpha": 1.0},
-                         {"kind": "slab", "length": 20.0, "cells": 60, "bulk_margin": 3.0},
-                         {"particles": N, "intruders": 0, "equilibration": 8.0,
+                         {"kind": "slab", "length": length, "cells": int(3 * length),
+                          "bulk_margin": 3.0},
+                         {"particles": N, "intruders": 0, "equilibration": equilibration,
                           "duration": tprod, "seed": seed, "dt": dt},
                          effects={"thermostat": False}, walls={"T_bottom": 1.0, "T_top": 0.25},
                          observe=False), progress=False)
@@ -319,10 +394,12 @@ def alternative(kind, phi):
 
 @pytest.mark.parametrize("phi,N,dt,excluded", FOURIER)
 def test_fourier_flow_conductivity_and_wall_heat(phi, N, dt, excluded):
-    """(3) Elastic dense Fourier flow (walls 1/0.25, lambda |d ln T/dz| <= 0.08): the
-    conductivity measured from the heat flux over the bulk temperature profile, at the local
-    phi(z) and chi(z) (SlabResult.kappa_enskog_ratio), is the Enskog value
-    (enskog_conductivity) within 3.5 errors (errors < 5 %), and the alternative without
+    """(3) Elastic dense Fourier flow (walls 1/0.25, L = 20 lambda_ref,
+    lambda |d ln T/dz| <= 0.08): the conductivity measured from the heat flux over the bulk
+    temperature profile, at the local phi(z) and chi(z) (SlabResult.kappa_enskog_ratio), is
+    the Enskog value (enskog_conductivity: first order in the gradients) within 3.5 errors
+    (errors < 5 %; at this gradient the flux lies ~1.2 % below first order, 0.6 % in the
+    dilute gas, docs/FINDINGS.md F16, far below this resolution), and the alternative without
     (part of) the collisional transfer is excluded by > 3.5 errors. Energy bookkeeping: the
     energy the bottom wall gives, the energy the top wall takes and the energy crossing the
     bulk planes (kinetic + collisional) per unit area and time agree to within the bound on
@@ -345,12 +422,22 @@ def test_fourier_flow_conductivity_and_wall_heat(phi, N, dt, excluded):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("phi,N,dt", [(0.1, 20000, 0.02), (0.2, 20000, 0.015)])
+@pytest.mark.parametrize("phi,N,dt", [(0.1, 40000, 0.02), (0.2, 40000, 0.015)])
 def test_fourier_flow_conductivity_long(phi, N, dt):
-    """(3), long (~5 CPU-min): 200/nu, errors ~1 %: the Enskog conductivity within 3.5
-    errors, and at phi = 0.2 the alternative without the Maxwellian's collisional transfer
-    excluded."""
-    r = fourier(phi, N, dt, 200.0, seed=41)
+    """(3), long (~3.5 CPU-min): L = 40 lambda_ref (120 cells, 40 000 particles, 30/nu +
+    200/nu), errors ~1 %: the Enskog conductivity within 3.5 errors, and at phi = 0.2 the
+    alternative without the Maxwellian's collisional transfer excluded.
+
+    The reference is exact Enskog theory at first order in the gradients (Navier-Stokes;
+    its only truncation, the dilute higher-Sonine factor 1.0252, is 2e-5 from converged).
+    The next heat flux at rest is of relative order (gradient)^2 (super-Burnett, and in the
+    dense gas the collisional transfer's nonlocality over sigma): in the 20 lambda_ref slab
+    of the default test (lambda |d ln T/dz| <= 0.075) the flux is 0.6 +- 0.15 % (dilute)
+    and 1.2 +- 0.1 % (phi = 0.1) below first order, at half that gradient (this slab,
+    <= 0.042) it is not resolved (dilute 1.000 +- 0.005, 0.999 +- 0.004):
+    docs/FINDINGS.md F16, tools/enskog_fourier. Measured at seed 41: 1.0038 +- 0.0101
+    (phi = 0.1), 0.9959 +- 0.0070 (phi = 0.2)."""
+    r = fourier(phi, N, dt, 200.0, seed=41, length=40.0, equilibration=30.0)
     ratio, err = r.kappa_enskog_ratio, r.kappa_enskog_ratio_err
     assert err < 0.015
     assert abs(ratio - 1.0) < 3.5 * err, (ratio, err)
