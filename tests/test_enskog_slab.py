@@ -364,16 +364,42 @@ NULL_SLAB = {"kind": "slab", "length": 20.0, "cells": 80, "bulk_margin": 3.0}
 def test_null_mechanically_equivalent_intruders_phi_01():
     """(4) phi = 0.1, alpha = alpha0 = 0.8, M = omega = 1: Lambda = 0 within 3.5 sigma with
     sigma < 0.07 (the fig3 Lambdas are 0.1-1), gamma = 1 within 3.5 sigma. (The walls' strong
-    gradient spreads phi(z) over ~0.05-0.17: Lambda = 0 holds at every phi.)"""
-    r = simulate(slab("null", {"M": 1.0, "omega": 1.0, "alpha": 0.8, "phi": 0.1}, NULL_SLAB,
-                      {"particles": 4000, "intruders": 6000, "equilibration": 20.0,
-                       "duration": 40.0, "seed": 21, "dt": 0.02},
-                      walls={"T_bottom": 0.9, "T_top": 0.25}), progress=False)
+    gradient spreads phi(z) over ~0.05-0.17: Lambda = 0 holds at every phi.) 120/nu of
+    production: with errors that see the profile's slowest mode (15.5/nu here) the former
+    40/nu gave sigma = 0.081 and 80/nu 0.0709 (docs/FINDINGS.md F-XX1)."""
+    r = _null_run(21, duration=120.0)
     assert r.Lambda_status == "measured", r.Lambda_status
     assert r.Lambda_err < 0.07
     assert abs(r.Lambda) < 3.5 * r.Lambda_err
     assert abs(r.gamma - 1.0) < 3.5 * r.gamma_err
     assert r.Lambda_theory["2"] == pytest.approx(0.0, abs=1e-10)
+
+
+def _null_run(seed: int, duration: float = 40.0):
+    return simulate(slab("null", {"M": 1.0, "omega": 1.0, "alpha": 0.8, "phi": 0.1}, NULL_SLAB,
+                         {"particles": 4000, "intruders": 6000, "equilibration": 20.0,
+                          "duration": duration, "seed": seed, "dt": 0.02},
+                         walls={"T_bottom": 0.9, "T_top": 0.25}), progress=False)
+
+
+@pytest.mark.slow
+def test_null_replicas_scatter_is_described_by_the_errors():
+    """(4) replicated (docs/FINDINGS.md F18; ~2 CPU-min): eight seeds of the null scene at
+    its former 40/nu. With the former re-blocked jackknife their scatter was 1.75x the rms
+    quoted error. With the correlated-mean errors (slowest-mode floor) the scatter over the
+    rms error is 1 within 0.5 (the sampling band of 8 replicas at ~2 sigma; chi2/dof is
+    printed, not asserted: errors from ~1 independent block are themselves so noisy that
+    the mean of (x/err)^2 exceeds 1 for unbiased variances), the mean is 0 within 3 of its
+    errors, and every run is flagged: 40/nu is ~2 slowest-mode times, < 8 blocks."""
+    from granseg.dsmc.statistics import replica_consistency
+    runs = [_null_run(seed) for seed in range(21, 29)]
+    lam = np.array([r.Lambda for r in runs])
+    err = np.array([r.Lambda_err for r in runs])
+    rc = replica_consistency(lam, err, 0.0)
+    print(rc, lam.round(4), err.round(4), [round(r.Lambda_tau_mode, 1) for r in runs])
+    assert abs(rc["scatter_ratio"] - 1.0) < 0.5, rc
+    assert abs(lam.mean()) < 3 * math.sqrt(np.sum(err ** 2)) / lam.size
+    assert all(r.Lambda_error_flag for r in runs)
 
 
 def test_local_gamma_is_theory_at_local_phi():
@@ -435,6 +461,20 @@ def test_diffusion_inversion_of_4_recovers_the_coefficients():
     assert row["D_star"] == pytest.approx(float(c.D_star), rel=1e-9)
     assert row["DT_star"] == pytest.approx(float(c.DT_star), rel=1e-9)
     assert row["D_star_sonine2"] == pytest.approx(float(c.D_star), rel=1e-12)
+
+
+def test_start_memory_recovers_a_known_relaxation():
+    """tools.enskog_diffusion.start_memory: a noiseless trace Lambda_inf + A exp(-t/tau)
+    (80 batches of 15/nu after 180/nu, tau = 200/nu) gives back A times the mean of
+    exp(-t/tau) over the last half exactly, and 0 for a flat trace."""
+    from tools.enskog_diffusion import start_memory
+
+    tau, A = 200.0, -0.7
+    t = 180.0 + 15.0 * (np.arange(80) + 0.5)
+    trace = -1.5 + A * np.exp(-t / tau)
+    mem, _ = start_memory(list(trace), 180.0, 1200.0, 0.5, tau)
+    assert mem == pytest.approx(A * np.exp(-t[40:] / tau).mean(), rel=1e-9)
+    assert start_memory([-1.5] * 80, 180.0, 1200.0, 0.5, tau)[0] == pytest.approx(0, abs=1e-12)
 
 
 def test_mass_only_tracer_equilibrium_in_a_stratified_gas():

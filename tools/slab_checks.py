@@ -32,7 +32,7 @@ COLUMNS = ("check", "name", "M", "omega", "alpha", "alpha0", "T_bottom", "T_top"
            "Lambda", "Lambda_err", "status", "Lambda_first", "Lambda_first_err", "Lambda_last",
            "Lambda_last_err", "curvature", "curvature_err", "gstar", "gstar_err", "gamma",
            "gamma_err", "gamma_theory", "dlnT", "lambda_grad_max", "bulk_lo", "bulk_hi",
-           "Lambda_sonine2", "Lambda_sonine6", "seed", "wall_time")
+           "Lambda_sonine2", "Lambda_sonine6", "seed", "wall_time", "Lambda_blocks", "error_flag")
 
 
 def scenes(budget: str) -> list[tuple[str, dict]]:
@@ -62,6 +62,7 @@ def row_of(check: str, scene: dict, r) -> dict:
             "Lambda_sonine2": sc.theory(sy, 2, g),
             "Lambda_sonine6": sc.theory(sy, sc.CONVERGED_ORDER, g),
             "seed": scene["budget"]["seed"], "wall_time": r.wall_time,
+            "Lambda_blocks": r.Lambda_blocks, "error_flag": r.Lambda_error_flag,
             "Lambda_trace": r.Lambda_trace}
 
 

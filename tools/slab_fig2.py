@@ -43,7 +43,7 @@ COLUMNS = ("alpha", "alpha0", "omega", "M", "g", "gstar", "gstar_err", "Lambda",
            "status", "Lambda_first", "Lambda_first_err", "Lambda_last", "Lambda_last_err",
            "curvature", "curvature_err", "Lambda_sonine1", "Lambda_sonine2", "gamma", "gamma_err", "gamma_theory",
            "dlnT", "lambda_grad_max", "bulk_lo", "bulk_hi", "length", "duration", "seed",
-           "wall_time")
+           "wall_time", "Lambda_blocks", "error_flag")
 
 
 def row_of(sc: dict, r) -> dict:
@@ -59,7 +59,8 @@ def row_of(sc: dict, r) -> dict:
             "dlnT": r.dlnT, "lambda_grad_max": r.lambda_grad_max, "bulk_lo": r.bulk[0],
             "bulk_hi": r.bulk[1], "length": sc["geometry"]["length"],
             "duration": sc["budget"]["duration"], "seed": sc["budget"]["seed"],
-            "wall_time": r.wall_time}
+            "wall_time": r.wall_time, "Lambda_blocks": r.Lambda_blocks,
+            "error_flag": r.Lambda_error_flag}
 
 
 def write(rows: list[dict], scenes: list[dict], data: Path, stem: str) -> None:

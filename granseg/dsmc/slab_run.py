@@ -22,8 +22,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import scipy.linalg
 
-from .. import thermal_diffusion_factor
+from .. import coefficients, thermal_diffusion_factor
 from ..reference_state import reference_state
 from . import checkpoint, enskog_slab
 from .outputs import RunFiles, _replace, write_result
@@ -32,10 +33,16 @@ from .scene import Scene
 from .setup import GMAX_SIGMAS, T_TARGET, solid_angle_factor
 from .slab_kernels import SlabSpec, load
 from .slab_layout import CELL, COUNTS, PARAMS, PROFILE, TALLY
-from .statistics import json_summary
+from .statistics import CorrelatedError, correlated_mean_error, json_summary
 
 #: Sonine orders of the theory printed beside the measured Lambda.
 THEORY_ORDERS = (1, 2)
+#: Enskog slab: the bulk also starts this many sigma12 from each wall. An intruder within
+#: sigma12 of a wall has gas partners on one side only and is pushed onto it; the adsorbed
+#: layer and the depleted shell behind it span ~1.5 sigma12 (measured at phi = 0.2,
+#: sigma0/sigma = 2: residuals of ln(n0/n) from the bulk line <= 0.01 beyond 1.5 sigma12,
+#: -0.25 at 0.9 sigma12; docs/FINDINGS.md F-XX1), whatever the local mean free path.
+WALL_LAYER_SIGMA12 = 1.5
 
 
 def spec_for(scene: Scene) -> SlabSpec:
@@ -258,6 +265,14 @@ class SlabResult:
     #: forgotten shows as a drift; the batches are budget.batches equal parts of the run)
     Lambda_trace: list[float] = field(default_factory=list)
     Lambda_theory: dict[str, float] = field(default_factory=dict)
+    #: Lambda's error (statistics.correlated_mean_error over the batches): the correlation
+    #: time used (1/nu: the larger of the data's and the profile's slowest mode,
+    #: intruder_mode_time), that mode time, the effective independent blocks of the
+    #: production, and '' or why the error is not reliable (< 8 blocks)
+    Lambda_tau: float = math.nan
+    Lambda_tau_mode: float = math.nan
+    Lambda_blocks: float = math.nan
+    Lambda_error_flag: str = ""
     phi_bulk: float = 0.0  # solid fraction at the bulk's mean density (theory evaluated there)
     T: float = math.nan  # density-weighted mean over the bulk (periodic: the whole box)
     T_err: float = math.nan
@@ -445,25 +460,57 @@ def _jackknife(values: np.ndarray) -> float:
 
 
 def _blocked_error(estimate, P, Tl, An, su: SlabSetup) -> float:
-    """Jackknife error of estimate(profiles) over the batches, re-blocked (pairs of batches
-    merged, Flyvbjerg & Petersen 1989) while at least 8 blocks remain; the largest of these
-    errors is returned, so batches shorter than the slowest relaxation (the diffusive mode
-    of the intruder profile) do not make the error too small."""
-    errs = []
-    while P.shape[0] >= 8 or not errs:
-        k = P.shape[0]
-        tot = (P.sum(0), Tl.sum(0), An.sum(0))
-        vals = np.array([estimate(cell_profiles(su, tot[0] - P[i], tot[1] - Tl[i],
-                                                tot[2][0] - An[i, 0], tot[2][1] - An[i, 1]))
-                         for i in range(k)], dtype=float)
-        errs.append(_jackknife(vals))
-        if k < 16:
-            break
-        h = k // 2 * 2
-        P = P[:h].reshape(k // 2, 2, *P.shape[1:]).sum(1)
-        Tl = Tl[:h].reshape(k // 2, 2, *Tl.shape[1:]).sum(1)
-        An = An[:h].reshape(k // 2, 2, *An.shape[1:]).sum(1)
-    return float(np.nanmax(errs))
+    """Standard error of estimate(profiles) over the production batches: the error of
+    `_batch_error` (see there) without a physical floor on the correlation time."""
+    return _batch_error(estimate, P, Tl, An, su).error
+
+
+def _batch_error(estimate, P, Tl, An, su: SlabSetup, tau_floor: float = 0.0) -> CorrelatedError:
+    """The error of estimate(profiles) from the series of its jackknife pseudo-values over
+    the batches, k est(all) - (k - 1) est(all but batch i): for a mean these are the batch
+    values themselves, for a fitted number their linearisation, and their plain variance/k
+    is the delete-one jackknife's. The series is correlated over the slowest mode of the
+    profile, which may exceed the batches many times (docs/FINDINGS.md F18), so its error
+    comes from Sokal's windowed autocorrelation time (statistics.correlated_mean_error),
+    with tau_floor (in batches) as a lower bound on that time and the effective number of
+    independent blocks reported: a run with fewer than MIN_EFFECTIVE_BLOCKS is flagged."""
+    k = P.shape[0]
+    tot = (P.sum(0), Tl.sum(0), An.sum(0))
+    full = estimate(cell_profiles(su, *tot[:2], tot[2][0], tot[2][1]))
+    loo = np.array([estimate(cell_profiles(su, tot[0] - P[i], tot[1] - Tl[i],
+                                           tot[2][0] - An[i, 0], tot[2][1] - An[i, 1]))
+                    for i in range(k)], dtype=float)
+    return correlated_mean_error(k * full - (k - 1) * loo, tau_floor)
+
+
+def intruder_mode_time(pr, sy, su: SlabSetup) -> float:
+    """Slowest relaxation time (1/nu) of the intruder density profile between the walls.
+
+    The tracers diffuse in the measured steady state: dn0/dt = d/dz[D n0_eq d/dz(n0/n0_eq)]
+    with zero flux at the walls, n0_eq the measured mean profile (wall layers included) and
+    D = D_self = D0* T/(m0 nu) at each cell (E4), nu = n sigma^(d-1) sqrt(2T/m), D0* of the
+    theory (second Sonine) at the cell's solid fraction. The time is the inverse of the
+    smallest nonzero eigenvalue of that operator on the cells. It bounds the correlation
+    time of anything read from the profile (a sum of decaying modes), and is what a
+    profile-based error needs when the batches are shorter (F18): L^2/(pi^2 D) for a flat
+    profile; at phi = 0.2 the intruders pile up at the walls and it is ~4x that (F-XX1)."""
+    n, T = np.asarray(pr["n"], float), np.asarray(pr["T"], float)
+    n0 = np.asarray(pr["n0"], float)
+    if not (np.all(np.isfinite(n)) and np.all(np.isfinite(T)) and np.all(n > 0)):
+        return math.nan
+    phis = su.phi * n
+    nodes = np.linspace(phis.min(), phis.max(), 7) if su.phi > 0 else np.zeros(1)
+    d0 = np.array([float(coefficients(d=su.d, M=su.M, omega=sy["omega"], phi=float(ph),
+                                      alpha=sy["alpha"], alpha0=sy["alpha0"], order=2).D0_star)
+                   for ph in nodes])
+    D = np.interp(phis, nodes, d0) * T / (su.M * n * np.sqrt(2.0 * T))
+    w = np.clip(np.where(np.isfinite(n0), n0, 0.0), 1e-3 * np.nanmax(n0), None)
+    w = w / w.mean()
+    c = 0.5 * (D[1:] + D[:-1]) * np.sqrt(w[1:] * w[:-1]) / su.dz ** 2
+    A = np.diag(np.concatenate([c, [0.0]]) + np.concatenate([[0.0], c]))
+    A -= np.diag(c, 1) + np.diag(c, -1)
+    ev = scipy.linalg.eigh(A, np.diag(w), eigvals_only=True, subset_by_index=[1, 1])
+    return float(1.0 / ev[0])
 
 
 def statistics(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> SlabResult:
@@ -509,6 +556,10 @@ def statistics(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> 
             ell0 = _intruder_length(pooled, sy, su)
             lo = max(lo, geo["intruder_margin"] * ell0[0])
             hi = max(hi, geo["intruder_margin"] * ell0[-1])
+            if spec.enskog:  # the intruders' wall layer (docs/FINDINGS.md F-XX1)
+                wall = WALL_LAYER_SIGMA12 * 0.5 * (1.0 + sy["omega"]) \
+                    * enskog_slab.reduced_diameter(su.d, su.phi)
+                lo, hi = max(lo, wall), max(hi, wall)
         bulk = (zc >= lo) & (zc <= su.L - hi)
     else:
         bulk = np.ones(su.ncell, bool)
@@ -603,11 +654,16 @@ def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabS
 
     lam, curv = lin(pooled)
     res.Lambda, res.curvature = float(lam), float(curv)
-    res.Lambda_err = _blocked_error(lambda pr: lin(pr)[0], *batches, su)
-    res.curvature_err = _blocked_error(lambda pr: lin(pr)[1], *batches, su)
+    P, Tl, An = batches
+    res.Lambda_tau_mode = intruder_mode_time(pooled, sy, su)
+    tb = float(An[:, 1].mean())  # batch length (1/nu)
+    floor = res.Lambda_tau_mode / tb if np.isfinite(res.Lambda_tau_mode) else 0.0
+    e = _batch_error(lambda pr: lin(pr)[0], *batches, su, floor)
+    res.Lambda_err, res.Lambda_tau, res.Lambda_blocks = e.error, e.tau * tb, e.blocks
+    res.Lambda_error_flag = e.flag
+    res.curvature_err = _batch_error(lambda pr: lin(pr)[1], *batches, su, floor).error
     res.gstar = float(gst(pooled))
     res.gstar_err = _blocked_error(gst, *batches, su)
-    P, Tl, An = batches
     res.Lambda_trace = [float(lin(cell_profiles(su, P[i], Tl[i], An[i, 0], An[i, 1]))[0])
                         for i in range(P.shape[0])]
     k3 = P.shape[0] // 3
@@ -616,7 +672,8 @@ def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabS
         for sl in (slice(0, k3), slice(P.shape[0] - k3, P.shape[0])):
             p3, t3, a3 = P[sl], Tl[sl], An[sl]
             pr3 = cell_profiles(su, p3.sum(0), t3.sum(0), a3[:, 0].sum(), a3[:, 1].sum())
-            parts.append((lin(pr3)[0], _blocked_error(lambda pr: lin(pr)[0], p3, t3, a3, su)))
+            parts.append((lin(pr3)[0],
+                          _batch_error(lambda pr: lin(pr)[0], p3, t3, a3, su, floor).error))
         (res.Lambda_first, res.Lambda_first_err), (res.Lambda_last, res.Lambda_last_err) = parts
     drift = res.Lambda_last - res.Lambda_first
     drift_err = math.hypot(res.Lambda_first_err, res.Lambda_last_err)

@@ -10,9 +10,16 @@ replicas' chi^2/dof about their mean is inflated to (B-1)/(B-3) (5/3 at B = 6). 
 count is therefore at least MIN_BATCHES as long as each batch stays >= BATCH_MIN_TIME
 long (>= 2 integrated correlation times of T, T0 at the paper's points; the replica study
 in docs/FINDINGS.md F2 measured the coverage this gives).
+
+Where a series is correlated over times comparable with the batches or the whole run (the
+slab's intruder profile, docs/FINDINGS.md F18), batch means with a fixed count are small
+without warning; `correlated_mean_error` estimates the integrated autocorrelation time
+instead (Sokal's window, optionally a known slow time as a floor) and reports how many
+effectively independent blocks the run holds.
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import asdict, dataclass, field
 from typing import Any
@@ -158,6 +165,120 @@ def d0_star(msd: np.ndarray, T: np.ndarray, M: float, d: int, sample_every: floa
     value = float(dstar.mean())
     rel = dstar.std(ddof=1) / math.sqrt(dstar.size) / value
     return value, float(value * math.hypot(rel, 0.5 * T_err / Tm)), float(d_self.mean())
+
+
+#: Fewer effective independent blocks than this and an error is flagged as unreliable: an
+#: error from B independent blocks is itself uncertain by ~1/sqrt(2(B - 1)) (+-27 % at 8).
+MIN_EFFECTIVE_BLOCKS = 8
+#: Sokal's window constant: the sum of the autocorrelation runs to the first lag W with
+#: W >= SOKAL_C tau_int(W) (truncation bias ~exp(-SOKAL_C) for an exponential decay).
+SOKAL_C = 5.0
+
+
+@dataclass(frozen=True)
+class CorrelatedError:
+    """Standard error of the mean of a correlated series (`correlated_mean_error`).
+
+    tau: integrated autocorrelation time behind the error (in samples), n Var(xbar)/(2
+    sigma^2); tau_data: Sokal's (window W); blocks = n/(2 tau), tau here also at least the
+    physical floor given, the effective number of independent blocks; reliable: blocks >= MIN_EFFECTIVE_BLOCKS and a window
+    found within the series. An unreliable error is an estimate, not a bound: with fewer
+    independent blocks the series cannot tell its own correlation time."""
+
+    error: float
+    tau: float
+    tau_data: float
+    window: int
+    blocks: float
+    reliable: bool
+    n: int = 0
+
+    @property
+    def flag(self) -> str:
+        """'' when reliable, else why not (for a result's status line)."""
+        if self.reliable:
+            return ""
+        return (f"error unreliable: {self.blocks:.1f} effective independent blocks "
+                f"(< {MIN_EFFECTIVE_BLOCKS})")
+
+
+def _lagged_covariances(y: np.ndarray) -> np.ndarray:
+    """C(t) = sum_i y_i y_{i+t}/(n - t), t = 0..n-1 (y already centred)."""
+    n = y.size
+    f = np.fft.rfft(y, 2 * n)
+    return np.fft.irfft(f * np.conj(f))[:n] / (n - np.arange(n))
+
+
+@functools.lru_cache(maxsize=64)
+def _expected_covariances(n: int, m: int, rho: float) -> tuple[np.ndarray, float, float]:
+    """For a stationary series of n with C(t) = rho^|t| (rho = 0: white noise): the
+    expectation of the sample covariances c(0..m) about the sample mean, Var(xbar), C(0)."""
+    i = np.arange(n)
+    lag = np.abs(i[:, None] - i[None, :])
+    C = (lag == 0).astype(float) if rho == 0.0 else rho ** lag
+    g = C.mean(axis=1)  # Cov(x_i, xbar)
+    v = float(g.mean())
+    cg = np.concatenate([[0.0], np.cumsum(g)])
+    e = np.array([C[0, t] - (cg[n - t] + cg[n] - cg[t]) / (n - t) + v for t in range(m + 1)])
+    return e, v, 1.0
+
+
+def _slow_mode_variance(c: np.ndarray, n: int, tau: float) -> tuple[float, float]:
+    """(Var(xbar), C(0)) of the model C(t) = a delta_t0 + s2 exp(-|t|/tau) (white noise plus
+    one slow mode of known time tau), a, s2 >= 0 fitted by least squares to the sample
+    covariances c(t), t <= min(3 tau, n/2), each compared with its exact expectation given
+    the subtracted sample mean: E c(t) = C(t) - (g_i + g_(i+t)) averaged + Var(xbar), with
+    g_i = Cov(x_i, xbar). Linear in (a, s2), so the fit is one small lstsq."""
+    m = int(min(max(2.0, 3.0 * tau), n // 2))
+    (ew, vw, c0w), (es, vs, c0s) = _expected_covariances(n, m, 0.0), \
+        _expected_covariances(n, m, math.exp(-1.0 / tau))
+    (aw, s2), *_ = np.linalg.lstsq(np.column_stack([ew, es]), c[:m + 1], rcond=None)
+    if s2 < 0:
+        aw, s2 = max(c[0] / ew[0], 0.0), 0.0
+    elif aw < 0:
+        aw, s2 = 0.0, max(c[:m + 1] @ es / (es @ es), 0.0)
+    return float(aw * vw + s2 * vs), float(aw * c0w + s2 * c0s)
+
+
+def correlated_mean_error(x: np.ndarray, tau_floor: float = 0.0) -> CorrelatedError:
+    """Standard error of the mean of the series x with Sokal's automatic window.
+
+    C(t) = <(x_i - xbar)(x_{i+t} - xbar)> (normalised by n - t), tau(W) = 1/2 +
+    sum_{t=1..W} C(t)/C(0), W the first lag with W >= SOKAL_C tau(W) (Madras & Sokal 1988).
+    The subtracted sample mean lowers every C(t) by Var(xbar), so the summed window is
+    corrected to first order: Var(xbar) = sum_{|t|<=W} C(t)/(n - 2W - 1), and
+    tau = n Var(xbar)/(2 (C(0) + Var(xbar))).
+
+    tau_floor > 0 is a known slow time of the process (e.g. the slowest relaxation time of
+    a profile, which bounds the correlation time of anything read from it): a series a few
+    tau_floor long hides most of that mode's variance in its own mean, so Sokal's window
+    cannot see it. Then Var(xbar) is at least that of white noise plus one mode of time
+    tau_floor fitted to the covariances (`_slow_mode_variance`), and the effective block
+    count is n/(2 max(tau, tau_floor)): such a run is flagged until it is
+    2 MIN_EFFECTIVE_BLOCKS tau_floor long, however small its fitted error."""
+    x = np.asarray(x, float)
+    n = x.size
+    if n < 4 or not np.all(np.isfinite(x)):
+        return CorrelatedError(math.nan, math.nan, math.nan, 0, 0.0, False, n)
+    c = _lagged_covariances(x - x.mean())
+    if c[0] <= 0:
+        return CorrelatedError(0.0, 0.5, 0.5, 0, n / 1.0, True, n)
+    tau_w = 0.5 + np.cumsum(c[1:]) / c[0]  # tau(W) for W = 1..n-1
+    ok = np.nonzero(np.arange(1, n) >= SOKAL_C * tau_w)[0]
+    found = ok.size > 0 and 2 * (ok[0] + 1) + 1 < n // 2
+    W = int(ok[0] + 1) if found else n // 4
+    var_mean = (c[0] + 2.0 * np.sum(c[1:W + 1])) / (n - 2 * W - 1)
+    var_mean = max(var_mean, c[0] / n)  # tau >= 1/2: no anticorrelated "gain"
+    sigma2 = c[0] + var_mean
+    tau_data = n * var_mean / (2.0 * sigma2)
+    if tau_floor > 0.5:
+        v, s2 = _slow_mode_variance(c, n, float(tau_floor))
+        if v > var_mean:
+            var_mean, sigma2 = v, s2
+    tau = n * var_mean / (2.0 * sigma2)
+    blocks = n / (2.0 * max(tau, tau_data, float(tau_floor)))
+    return CorrelatedError(float(math.sqrt(var_mean)), float(tau), float(tau_data), W,
+                           float(blocks), bool(found and blocks >= MIN_EFFECTIVE_BLOCKS), n)
 
 
 def replica_consistency(values: np.ndarray, errors: np.ndarray, reference: float) -> dict[str, float]:

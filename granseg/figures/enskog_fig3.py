@@ -40,7 +40,7 @@ COLUMNS = ("omega", "M", "phi_bulk", "Lambda", "Lambda_err", "status", "Lambda_f
            "Lambda_first_err", "Lambda_last", "Lambda_last_err", "curvature", "curvature_err",
            "Lambda_sonine1", "Lambda_sonine2", "gamma", "gamma_err", "gamma_theory", "dlnT",
            "lambda_grad_max", "bulk_lo", "bulk_hi", "nu_coll_gas", "nu_coll_intruder", "seed",
-           "wall_time")
+           "wall_time", "Lambda_blocks", "error_flag")
 
 
 def theory(omega: float, M: float, order: int, phi: float = PHI) -> float:
@@ -85,7 +85,8 @@ def row_of(sc: dict, r) -> dict[str, Any]:
             "dlnT": r.dlnT, "lambda_grad_max": r.lambda_grad_max, "bulk_lo": r.bulk[0],
             "bulk_hi": r.bulk[1], "nu_coll_gas": r.nu_coll_gas,
             "nu_coll_intruder": r.nu_coll_intruder, "seed": sc["budget"]["seed"],
-            "wall_time": r.wall_time}
+            "wall_time": r.wall_time, "Lambda_blocks": _num(r.Lambda_blocks),
+            "error_flag": r.Lambda_error_flag}
 
 
 def write_rows(rows: list[dict], scenes: list[dict], data: Path) -> None:
@@ -96,7 +97,7 @@ def write_rows(rows: list[dict], scenes: list[dict], data: Path) -> None:
         w = csv.DictWriter(fh, COLUMNS)
         w.writeheader()
         for r in rows:
-            w.writerow({k: ("" if r[k] is None else r[k]) for k in COLUMNS})
+            w.writerow({k: ("" if r.get(k) is None else r[k]) for k in COLUMNS})
     tmp.replace(data / "enskog_fig3.csv")
     tmp = data / "enskog_fig3.json.tmp"
     tmp.write_text(json.dumps({"points": rows, "scenes": scenes}, indent=1, sort_keys=True,
