@@ -453,7 +453,7 @@ def test_null_mechanically_equivalent_intruders_phi_01():
     sigma < 0.07 (the fig3 Lambdas are 0.1-1), gamma = 1 within 3.5 sigma. (The walls' strong
     gradient spreads phi(z) over ~0.05-0.17: Lambda = 0 holds at every phi.) 120/nu of
     production: with errors that see the profile's slowest mode (15.5/nu here) the former
-    40/nu gave sigma = 0.081 and 80/nu 0.0709 (docs/FINDINGS.md F-XX1)."""
+    40/nu gave sigma = 0.081 and 80/nu 0.0709 (docs/FINDINGS.md F24)."""
     r = _null_run(21, duration=120.0)
     assert r.Lambda_status == "measured", r.Lambda_status
     assert r.Lambda_err < 0.07

@@ -53,7 +53,7 @@ EQUILIBRATION = {0.1: 240.0, 0.2: 360.0}
 #: ~10 tau for |error| ~ 0.04 (docs/FINDINGS.md F19, F18). phi = 0.2: the first 600/nu (40
 #: batches) were run first and did not relax (F19); at this density the intruders adsorb at
 #: the walls and the slowest mode of the profile is ~200/nu, not L^2/(pi^2 D) = 59/nu
-#: (docs/FINDINGS.md F-XX1), so the production was extended (bit-identically, the batch
+#: (docs/FINDINGS.md F24), so the production was extended (bit-identically, the batch
 #: length kept) to 1800/nu and only its last ANALYSED[phi] is used.
 PRODUCTION = {0.1: 400.0, 0.2: 1800.0}
 BATCHES = {0.1: 40, 0.2: 120}

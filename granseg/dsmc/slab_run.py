@@ -41,7 +41,7 @@ THEORY_ORDERS = (1, 2)
 #: sigma12 of a wall has gas partners on one side only and is pushed onto it; the adsorbed
 #: layer and the depleted shell behind it span ~1.5 sigma12 (measured at phi = 0.2,
 #: sigma0/sigma = 2: residuals of ln(n0/n) from the bulk line <= 0.01 beyond 1.5 sigma12,
-#: -0.25 at 0.9 sigma12; docs/FINDINGS.md F-XX1), whatever the local mean free path.
+#: -0.25 at 0.9 sigma12; docs/FINDINGS.md F24), whatever the local mean free path.
 WALL_LAYER_SIGMA12 = 1.5
 
 
@@ -493,7 +493,7 @@ def intruder_mode_time(pr, sy, su: SlabSetup) -> float:
     smallest nonzero eigenvalue of that operator on the cells. It bounds the correlation
     time of anything read from the profile (a sum of decaying modes), and is what a
     profile-based error needs when the batches are shorter (F18): L^2/(pi^2 D) for a flat
-    profile; at phi = 0.2 the intruders pile up at the walls and it is ~4x that (F-XX1)."""
+    profile; at phi = 0.2 the intruders pile up at the walls and it is ~4x that (F24)."""
     n, T = np.asarray(pr["n"], float), np.asarray(pr["T"], float)
     n0 = np.asarray(pr["n0"], float)
     if not (np.all(np.isfinite(n)) and np.all(np.isfinite(T)) and np.all(n > 0)):
@@ -556,7 +556,7 @@ def statistics(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> 
             ell0 = _intruder_length(pooled, sy, su)
             lo = max(lo, geo["intruder_margin"] * ell0[0])
             hi = max(hi, geo["intruder_margin"] * ell0[-1])
-            if spec.enskog:  # the intruders' wall layer (docs/FINDINGS.md F-XX1)
+            if spec.enskog:  # the intruders' wall layer (docs/FINDINGS.md F24)
                 wall = WALL_LAYER_SIGMA12 * 0.5 * (1.0 + sy["omega"]) \
                     * enskog_slab.reduced_diameter(su.d, su.phi)
                 lo, hi = max(lo, wall), max(hi, wall)
