@@ -1,6 +1,6 @@
 """Lambda measured by the Enskog slab DSMC at points of fig3 (phi = 0.1, alpha = alpha0 = 0.8).
 
-    python -m tools.enskog_fig3 [--budget fast|long|long_relax] [--runs DIR] [--data DIR] [--resume]
+    python -m tools.enskog_fig3 [--budget fast|long|long_relax|long_blocks] [--runs DIR] [--data DIR] [--resume]
                                 [--points 2:2.5,3:5,...] [--workers K]
 
 d = 3, g* = 0, sigma0/sigma = 2 with m0/m in {1, 2.5, 3.5, 6} and sigma0/sigma = 3 with

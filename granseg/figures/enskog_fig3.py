@@ -33,9 +33,16 @@ BUDGETS = {
     # "long" budget drifted through the production): 260/nu of equilibration
     "long_relax": {"particles": 6000, "intruders": 6000, "equilibration": 260.0,
                    "duration": 80.0, "batches": 32},
+    # errors valid for the profile's slowest mode (docs/FINDINGS.md F24: tau_mode ~ 106/nu in
+    # this slab): 1700/nu of production holds 8 independent blocks of 2 tau_mode; the
+    # intruders restart at 200/nu, ~2 tau_mode before production
+    "long_blocks": {"particles": 6000, "intruders": 6000, "equilibration": 400.0,
+                    "duration": 1700.0, "batches": 170},
     "fast": {"particles": 3000, "intruders": 3000, "equilibration": 60.0,
              "duration": 40.0, "batches": 16},
 }
+#: long_blocks re-runs points of the other budgets: its own seeds make it an independent replica
+SEED_BASE = {"long_blocks": 9200}
 COLUMNS = ("omega", "M", "phi_bulk", "Lambda", "Lambda_err", "status", "Lambda_first",
            "Lambda_first_err", "Lambda_last", "Lambda_last_err", "curvature", "curvature_err",
            "Lambda_sonine1", "Lambda_sonine2", "gamma", "gamma_err", "gamma_theory", "dlnT",
@@ -63,7 +70,7 @@ def scene_for(omega: float, M: float, budget: str, index: int) -> dict[str, Any]
                      "intruder_margin": 3.0, "intruder_start_lambda": guess},
         "walls": {"T_bottom": 0.65, "T_top": 0.4},
         "field": {"g": 0.0},
-        "budget": {"dt": 0.02, "sample_every": 0.2, "seed": 9100 + index,
+        "budget": {"dt": 0.02, "sample_every": 0.2, "seed": SEED_BASE.get(budget, 9100) + index,
                    "checkpoint_every": 60.0, **BUDGETS[budget]},
     }
 
@@ -86,7 +93,8 @@ def row_of(sc: dict, r) -> dict[str, Any]:
             "bulk_hi": r.bulk[1], "nu_coll_gas": r.nu_coll_gas,
             "nu_coll_intruder": r.nu_coll_intruder, "seed": sc["budget"]["seed"],
             "wall_time": r.wall_time, "Lambda_blocks": _num(r.Lambda_blocks),
-            "error_flag": r.Lambda_error_flag}
+            "error_flag": r.Lambda_error_flag,
+            "Lambda_trace": list(r.Lambda_trace)}  # per batch: errors can be recomputed
 
 
 def write_rows(rows: list[dict], scenes: list[dict], data: Path) -> None:
