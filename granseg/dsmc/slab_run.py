@@ -465,22 +465,29 @@ def _blocked_error(estimate, P, Tl, An, su: SlabSetup) -> float:
     return _batch_error(estimate, P, Tl, An, su).error
 
 
+def _pseudo_values(estimate, P, Tl, An, su: SlabSetup) -> np.ndarray:
+    """The jackknife pseudo-values of estimate(profiles) over the batches,
+    k est(all) - (k - 1) est(all but batch i): for a mean these are the batch values
+    themselves, for a fitted number their linearisation, and their plain variance/k is the
+    delete-one jackknife's. Shape (k,), or (k, m) when estimate returns m numbers (one pass
+    over the leave-one-out profiles serves all of them)."""
+    k = P.shape[0]
+    tot = (P.sum(0), Tl.sum(0), An.sum(0))
+    full = np.asarray(estimate(cell_profiles(su, *tot[:2], tot[2][0], tot[2][1])), float)
+    loo = np.array([estimate(cell_profiles(su, tot[0] - P[i], tot[1] - Tl[i],
+                                           tot[2][0] - An[i, 0], tot[2][1] - An[i, 1]))
+                    for i in range(k)], dtype=float)
+    return k * full - (k - 1) * loo
+
+
 def _batch_error(estimate, P, Tl, An, su: SlabSetup, tau_floor: float = 0.0) -> CorrelatedError:
     """The error of estimate(profiles) from the series of its jackknife pseudo-values over
-    the batches, k est(all) - (k - 1) est(all but batch i): for a mean these are the batch
-    values themselves, for a fitted number their linearisation, and their plain variance/k
-    is the delete-one jackknife's. The series is correlated over the slowest mode of the
+    the batches (`_pseudo_values`). The series is correlated over the slowest mode of the
     profile, which may exceed the batches many times (docs/FINDINGS.md F18), so its error
     comes from Sokal's windowed autocorrelation time (statistics.correlated_mean_error),
     with tau_floor (in batches) as a lower bound on that time and the effective number of
     independent blocks reported: a run with fewer than MIN_EFFECTIVE_BLOCKS is flagged."""
-    k = P.shape[0]
-    tot = (P.sum(0), Tl.sum(0), An.sum(0))
-    full = estimate(cell_profiles(su, *tot[:2], tot[2][0], tot[2][1]))
-    loo = np.array([estimate(cell_profiles(su, tot[0] - P[i], tot[1] - Tl[i],
-                                           tot[2][0] - An[i, 0], tot[2][1] - An[i, 1]))
-                    for i in range(k)], dtype=float)
-    return correlated_mean_error(k * full - (k - 1) * loo, tau_floor)
+    return correlated_mean_error(_pseudo_values(estimate, P, Tl, An, su), tau_floor)
 
 
 def intruder_mode_time(pr, sy, su: SlabSetup) -> float:
@@ -658,10 +665,11 @@ def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabS
     res.Lambda_tau_mode = intruder_mode_time(pooled, sy, su)
     tb = float(An[:, 1].mean())  # batch length (1/nu)
     floor = res.Lambda_tau_mode / tb if np.isfinite(res.Lambda_tau_mode) else 0.0
-    e = _batch_error(lambda pr: lin(pr)[0], *batches, su, floor)
+    pv = _pseudo_values(lin, *batches, su)  # columns: Lambda, curvature
+    e = correlated_mean_error(pv[:, 0], floor)
     res.Lambda_err, res.Lambda_tau, res.Lambda_blocks = e.error, e.tau * tb, e.blocks
     res.Lambda_error_flag = e.flag
-    res.curvature_err = _batch_error(lambda pr: lin(pr)[1], *batches, su, floor).error
+    res.curvature_err = correlated_mean_error(pv[:, 1], floor).error
     res.gstar = float(gst(pooled))
     res.gstar_err = _blocked_error(gst, *batches, su)
     res.Lambda_trace = [float(lin(cell_profiles(su, P[i], Tl[i], An[i, 0], An[i, 1]))[0])
