@@ -210,9 +210,9 @@ def _lagged_covariances(y: np.ndarray) -> np.ndarray:
 
 
 @functools.lru_cache(maxsize=64)
-def _expected_covariances(n: int, m: int, rho: float) -> tuple[np.ndarray, float, float]:
-    """For a stationary series of n with C(t) = rho^|t| (rho = 0: white noise): the
-    expectation of the sample covariances c(0..m) about the sample mean, Var(xbar), C(0)."""
+def _expected_covariances(n: int, m: int, rho: float) -> tuple[np.ndarray, float]:
+    """For a stationary series of n with C(t) = rho^|t| (rho = 0: white noise; C(0) = 1):
+    the expectation of the sample covariances c(0..m) about the sample mean, Var(xbar)."""
     i = np.arange(n)
     lag = np.abs(i[:, None] - i[None, :])
     C = (lag == 0).astype(float) if rho == 0.0 else rho ** lag
@@ -220,7 +220,7 @@ def _expected_covariances(n: int, m: int, rho: float) -> tuple[np.ndarray, float
     v = float(g.mean())
     cg = np.concatenate([[0.0], np.cumsum(g)])
     e = np.array([C[0, t] - (cg[n - t] + cg[n] - cg[t]) / (n - t) + v for t in range(m + 1)])
-    return e, v, 1.0
+    return e, v
 
 
 def _slow_mode_variance(c: np.ndarray, n: int, tau: float) -> tuple[float, float]:
@@ -230,14 +230,14 @@ def _slow_mode_variance(c: np.ndarray, n: int, tau: float) -> tuple[float, float
     the subtracted sample mean: E c(t) = C(t) - (g_i + g_(i+t)) averaged + Var(xbar), with
     g_i = Cov(x_i, xbar). Linear in (a, s2), so the fit is one small lstsq."""
     m = int(min(max(2.0, 3.0 * tau), n // 2))
-    (ew, vw, c0w), (es, vs, c0s) = _expected_covariances(n, m, 0.0), \
+    (ew, vw), (es, vs) = _expected_covariances(n, m, 0.0), \
         _expected_covariances(n, m, math.exp(-1.0 / tau))
     (aw, s2), *_ = np.linalg.lstsq(np.column_stack([ew, es]), c[:m + 1], rcond=None)
     if s2 < 0:
         aw, s2 = max(c[0] / ew[0], 0.0), 0.0
     elif aw < 0:
         aw, s2 = 0.0, max(c[:m + 1] @ es / (es @ es), 0.0)
-    return float(aw * vw + s2 * vs), float(aw * c0w + s2 * c0s)
+    return float(aw * vw + s2 * vs), float(aw + s2)  # both models have C(0) = 1
 
 
 def correlated_mean_error(x: np.ndarray, tau_floor: float = 0.0) -> CorrelatedError:
