@@ -98,28 +98,16 @@ def scene(name: str, **kw: Any) -> dict[str, Any]:
                        "checkpoint_every": 1e9}}
 
 
-def parts(phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(kinetic, collisional) parts of the Enskog conductivity (enskog_slab.enskog_conductivity,
-    kappa/sqrt(T)) at the solid fractions phi."""
-    from granseg.dsmc.enskog_slab import KAPPA0_FIRST, KAPPA_SONINE, contact_values
-
-    ph = np.asarray(phi, float)
-    chi = contact_values(3, ph, 1.0)[0]
-    y = 4.0 * ph * chi
-    kin = KAPPA0_FIRST * KAPPA_SONINE * (1.0 + 0.6 * y) / chi
-    coll = KAPPA0_FIRST * (KAPPA_SONINE * 0.6 * y * (1.0 + 0.6 * y)
-                           + 32.0 / (25.0 * math.pi) * y ** 2) / chi
-    return kin, coll
-
-
 def ratio_over(pr: dict[str, np.ndarray], phi_ref: float, cells: np.ndarray, dz: float,
                flux: str = "total") -> tuple[float, float]:
     """Measured over Enskog conductivity between the first and last of the given cells
     (as enskog_slab.conductivity_ratio), with the error propagated from the two end cells'
     temperatures; flux "total" (planes), "kinetic" (q_snapshot against the kinetic part) or
     "collisional" (the difference against the collisional parts)."""
+    from granseg.dsmc.enskog_slab import enskog_conductivity_parts
+
     n, T, Te = pr["n"][cells], pr["T"][cells], pr["T_err"][cells]
-    kin, coll = parts(phi_ref * 0.5 * (n[1:] + n[:-1]))
+    kin, coll = enskog_conductivity_parts(phi_ref * 0.5 * (n[1:] + n[:-1]))
     kap = {"total": kin + coll, "kinetic": kin, "collisional": coll}[flux]
     planes = cells[:-1] + 1  # the planes between the cells
     qp = float(pr["q_planes"][planes].mean())
@@ -134,6 +122,8 @@ def ratio_over(pr: dict[str, np.ndarray], phi_ref: float, cells: np.ndarray, dz:
 
 def analyse(sc: dict[str, Any], res: Any) -> dict[str, Any]:
     """The row of one run (module docstring)."""
+    from granseg.dsmc.enskog_slab import enskog_conductivity
+
     pr = res.profiles
     phi = sc["system"]["phi"]
     L = sc["geometry"]["length"]
@@ -154,7 +144,7 @@ def analyse(sc: dict[str, Any], res: Any) -> dict[str, Any]:
     if phi > 0:
         ratio, err = res.kappa_enskog_ratio, res.kappa_enskog_ratio_err
     else:
-        ce = float(parts(np.array([0.0]))[0][0])
+        ce = float(enskog_conductivity(np.array([0.0]))[0])  # kappa_CE: the dilute limit
         ratio, err = res.kappa / ce, res.kappa_err / ce
     thirds = np.array_split(bulk, 3)
     kin = ratio_over(pr, phi, bulk, dz, "kinetic")[0]

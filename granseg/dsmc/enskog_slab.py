@@ -110,11 +110,21 @@ def enskog_conductivity(phi: np.ndarray) -> np.ndarray:
     Approximation: exact Enskog theory (up to K's 2e-5) at first order in the gradients. A
     Fourier flow at lambda |d ln T/dz| = eps carries a flux of relative order eps^2 below it:
     0.6 % (dilute) and 1.2 % (phi = 0.1) at eps = 0.075 (docs/FINDINGS.md F16)."""
+    kinetic, collisional = enskog_conductivity_parts(phi)
+    return kinetic + collisional
+
+
+def enskog_conductivity_parts(phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(kinetic, collisional) parts of `enskog_conductivity` at the solid fractions phi:
+    kappa0 K (1 + 3/5 y)/chi, and kappa0 [K 3/5 y (1 + 3/5 y) + 32/(25 pi) y^2]/chi (the
+    transfer carried by f^(1) and by the local Maxwellian)."""
     ph = np.asarray(phi, float)
     chi, _ = contact_values(3, ph, 1.0)
     y = 4.0 * ph * chi
-    return KAPPA0_FIRST * (KAPPA_SONINE * (1.0 + 0.6 * y) ** 2
-                           + 32.0 / (25.0 * math.pi) * y ** 2) / chi
+    kinetic = KAPPA0_FIRST * KAPPA_SONINE * (1.0 + 0.6 * y) / chi
+    collisional = KAPPA0_FIRST * (KAPPA_SONINE * 0.6 * y * (1.0 + 0.6 * y)
+                                  + 32.0 / (25.0 * math.pi) * y ** 2) / chi
+    return kinetic, collisional
 
 
 def conductivity_ratio(phi_ref: float, pr: dict[str, np.ndarray], bulk: np.ndarray,
