@@ -9,7 +9,7 @@
         in granseg/figures/cli.py
     granseg simulate SCENE.toml|NAME [...]      (DSMC; see granseg simulate --help)
         in granseg/dsmc/cli.py
-    granseg cost [SCENE | --M --omega --phi --alpha ...] [--quick] [--out DIR]
+    granseg cost [SCENE | --M --omega --phi --alpha ...] [--quick] [--out DIR] [--markdown PATH]
         what accuracy costs in time (granseg/cost.py)
 
 Bad input prints one line ``granseg: error: ...`` and exits with status 2.
@@ -84,6 +84,8 @@ def _add_cost(sub) -> None:
     p.add_argument("--gstar", type=_gstar, default=None, help="reduced gravity g* <= 0 (default 0)")
     p.add_argument("--quick", action="store_true", help="a shorter DSMC ladder; reuses stored runs")
     p.add_argument("--out", default="granseg-cost", help="output directory (default ./granseg-cost)")
+    p.add_argument("--markdown", default=None, metavar="PATH",
+                   help="also put this scene's table and chart into the Markdown report PATH (e.g. docs/COST.md)")
     p.set_defaults(func=_cost)
 
 
@@ -94,7 +96,9 @@ def _cost(args: argparse.Namespace) -> int:
     if args.scene is not None and any(v is not None for v in given.values()):
         raise ValueError("give either a scene name or the parameters (--M --omega --phi --alpha ...), not both")
     name, point = cost.resolve_point(args.scene, **given)
-    cost.report(point, name, Path(args.out), args.quick)
+    rep = cost.report(point, name, Path(args.out), args.quick)
+    if args.markdown:
+        print(cost.write_markdown(rep, name, Path(args.markdown)))
     return 0
 
 

@@ -486,3 +486,83 @@ def chart(table: list[dict[str, Any]], path: Path, name: str, point: dict[str, A
     fig.savefig(tmp, dpi=110)
     plt.close(fig)
     os.replace(tmp, path)
+
+
+# ---------------------------------------------------------------------------- docs/COST.md
+
+#: The opening of the Markdown report (``granseg cost SCENE --markdown PATH``): what the
+#: tables measure. Each scene's section below it is replaced when that scene is rerun.
+MARKDOWN_INTRO = """\
+# What accuracy costs in time (`granseg cost`)
+
+Written by `granseg cost SCENE --markdown docs/COST.md` (granseg/cost.py); do not edit by
+hand: rerunning a scene replaces its section and its chart. Wall seconds on the machine and
+under the load stated in each section, so read the ratios rather than the seconds.
+
+For one state point (d, M = m0/m, ω = σ0/σ, φ, α, α0, g*) the report answers which method
+reaches a given accuracy fastest. Theory, in every Sonine order `granseg.chain.orders(d)`
+provides: warm time (one scalar call; one point of a vectorised call) and cold time (a
+fresh interpreter's import, numba cache load and first call); its error is D0* against the
+longest homogeneous DSMC rung and Λ against the highest order. Homogeneous DSMC (γ, D0*):
+a ladder of budgets (particles × duration, ×4 in cost per rung) with the statistical error
+(one standard error) and the deviation from the longest rung; the time-step bias (dt × 4,
+× 10) and the finite-N bias (fewer particles run longer) are separate rows, each set against
+the rung of the same statistics with the combined error, never folded into an error bar.
+At φ = 0, g* = 0, d = 3 a ladder of dilute slab DSMC runs for Λ is added (statistical error
+of Λ relative to |Λ|; the Enskog slab is not in the ladder). Built-in scenes: `sonine-gap`
+(d, M, ω, φ, α) = (3, 1/8, 2, 0.2, 0.5), where the Sonine orders differ most for D0*, and
+`fig2-peak` (φ = 0, g* = 0, α = α0 = 0.7, ω = 1.6, M = ω³), the peak of Λ in `fig2`.
+DSMC rungs checkpoint under `OUT/runs/<scene>/` with a ledger: a repeated report reuses
+its runs (the theory is timed again).
+"""
+
+
+def _markdown_markers(name: str) -> tuple[str, str]:
+    return f"<!-- granseg cost: {name} -->", f"<!-- /granseg cost: {name} -->"
+
+
+def markdown_section(rep: dict[str, Any], name: str) -> str:
+    """One scene's section of docs/COST.md: when, where and under which load it was
+    measured, the point, the chart and the table rows of :func:`pareto` (``rep["table"]``)."""
+    import platform
+    from datetime import datetime, timezone
+
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    point = ", ".join(f"{k} = {v:g}" for k, v in rep["point"].items() if v is not None)
+    lines = [f"## `{name}`", "",
+             f"{point}. Measured {datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC on "
+             f"{os.cpu_count()} cores ({platform.machine()}, NUMBA_NUM_THREADS = "
+             f"{os.environ.get('NUMBA_NUM_THREADS', 'all')}), load average at the end "
+             f"{load} (1, 5, 15 min).", "",
+             f"![cost of accuracy at {name}](cost_{name}.png)", "",
+             "| method | quantity | seconds | value | rel. error | what the error is |",
+             "|---|---|---|---|---|---|"]
+    for r in rep["table"]:
+        lines.append(f"| {r['method']} | {r['quantity']} | {r['seconds']:.3g} | {r['value']:.6g} "
+                     f"| {r['rel_error']:.2e} | {r['error_kind']} |")
+    return "\n".join(lines) + "\n"
+
+
+def write_markdown(rep: dict[str, Any], name: str, path: Path) -> Path:
+    """Put one scene's section into the Markdown report at `path` (created with
+    :data:`MARKDOWN_INTRO` if absent; the scene's earlier section replaced, other scenes
+    kept) and copy its chart beside it; written atomically."""
+    import shutil
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    begin, end = _markdown_markers(name)
+    block = f"{begin}\n{markdown_section(rep, name)}{end}\n"
+    text = path.read_text() if path.exists() else MARKDOWN_INTRO
+    if begin in text and end in text:
+        head, rest = text.split(begin, 1)
+        text = head + block + rest.split(end, 1)[1].lstrip("\n")
+    else:
+        text = text.rstrip("\n") + "\n\n" + block
+    png = path.parent / f"cost_{name}.png"
+    if Path(rep["png"]).resolve() != png.resolve():
+        shutil.copyfile(rep["png"], png)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+    return path

@@ -97,3 +97,32 @@ def test_slab_ladder_only_where_the_slab_applies():
     assert cost.slab_scene(cost.resolve_point("sonine-gap")[1], 1500, 25.0, "t") is None
     work = [n * t for n, t in cost.SLAB_RUNGS]
     assert all(b == 4 * a for a, b in zip(work, work[1:]))
+
+
+def test_markdown_report_holds_the_table_rows_one_section_per_scene(tiny, tmp_path):
+    """docs/COST.md is written from the report's own rows (pareto's table, not a second
+    computation): one Markdown row per table row with the same numbers; rerunning a scene
+    replaces its section, another scene is added beside it, the chart is copied next to it."""
+    _, _, rep, _ = tiny
+    md = tmp_path / "docs" / "COST.md"
+    cost.write_markdown(rep, "sonine-gap", md)
+    cost.write_markdown(rep, "sonine-gap", md)  # rerun: replaced, not appended
+    other = dict(rep, table=rep["table"][:1])
+    cost.write_markdown(other, "other", md)
+    text = md.read_text()
+    assert text.startswith(cost.MARKDOWN_INTRO)
+    assert text.count("## `sonine-gap`") == 1 and text.count("## `other`") == 1
+    section = text.split("<!-- granseg cost: sonine-gap -->")[1].split("<!-- /granseg cost: sonine-gap -->")[0]
+    rows = [line for line in section.splitlines() if line.startswith("| ") and "---" not in line][1:]
+    assert len(rows) == len(rep["table"])
+    for line, r in zip(rows, rep["table"]):
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        assert cells[0] == r["method"] and cells[1] == r["quantity"]
+        assert float(cells[2]) == pytest.approx(r["seconds"], rel=5e-3)
+        assert float(cells[4]) == pytest.approx(r["rel_error"], rel=5e-3)
+    assert (md.parent / "cost_sonine-gap.png").read_bytes() == open(rep["png"], "rb").read()
+
+
+def test_markdown_option_is_accepted_and_bad_input_still_exits_2(capsys):
+    assert cli.main(["cost", "nope", "--markdown", "unused.md"]) == 2
+    assert capsys.readouterr().err.strip().startswith("granseg: error:")
