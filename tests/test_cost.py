@@ -64,7 +64,7 @@ def test_theory_deviation_from_top_order(tiny):
     for t in th:
         c = granseg.coefficients(**{k: v for k, v in point.items() if k != "gstar"}, order=t["order"])
         assert t["dev_D0_star"] == pytest.approx(abs(c.D0_star - top.D0_star) / top.D0_star, rel=1e-9)
-    assert th[0]["dev_D0_star"] > 0.01  # orders 1 and 2 differ by 2.6 % here (FINDINGS F2)
+    assert th[0]["dev_D0_star"] > 0.01  # orders 1 and 2 differ by 2.6 % here (docs/findings/F2.md)
     if len(th) > 2:
         assert th[-2]["dev_D0_star"] < th[0]["dev_D0_star"]
 
