@@ -74,6 +74,12 @@ def check_dimension(d) -> int:
 #: the highest emitted order over the windows of the paper's figures fig2-fig6 (order 3:
 #: 2.8 % on fig2, 3.1 % on fig6; order 4: <= 0.9 %), at below 1 us per point.
 DEFAULT_ORDER = 4
+#: The highest Sonine order the generated kernels implement (tools/regenerate.py
+#: SONINE_ORDERS; tests/test_gas_transport.py checks it against granseg.chain.orders).
+HIGHEST_ORDER = 6
+#: The Sonine orders a simulation is compared with, in every result, figure and tool: the
+#: paper's first and second, the package default and the highest implemented.
+COMPARE_ORDERS = tuple(sorted({1, 2, DEFAULT_ORDER, HIGHEST_ORDER}))
 
 
 def check_order(order, available: tuple[int, ...]) -> int:

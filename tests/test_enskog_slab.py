@@ -23,10 +23,11 @@ import numpy as np
 import pytest
 
 from granseg.dsmc import load_scene, simulate
-from granseg.dsmc.enskog_slab import (contact0_consistent, contact_values, enskog_conductivity,
+from granseg.dsmc.enskog_slab import (contact0_consistent, contact_values,
                                       reduced_diameter)
 from granseg.dsmc.slab_kernels import render
 from granseg.dsmc.slab_run import spec_for
+from granseg.gas_transport import enskog_conductivity
 from granseg.reference_state import reference_state
 from tests.reference.periodic_box import assert_box_matches_homogeneous
 

@@ -104,7 +104,7 @@ def ratio_over(pr: dict[str, np.ndarray], phi_ref: float, cells: np.ndarray, dz:
     (as enskog_slab.conductivity_ratio), with the error propagated from the two end cells'
     temperatures; flux "total" (planes), "kinetic" (q_snapshot against the kinetic part) or
     "collisional" (the difference against the collisional parts)."""
-    from granseg.dsmc.enskog_slab import enskog_conductivity_parts
+    from granseg.gas_transport import enskog_conductivity_parts
 
     n, T, Te = pr["n"][cells], pr["T"][cells], pr["T_err"][cells]
     kin, coll = enskog_conductivity_parts(phi_ref * 0.5 * (n[1:] + n[:-1]))
@@ -122,7 +122,7 @@ def ratio_over(pr: dict[str, np.ndarray], phi_ref: float, cells: np.ndarray, dz:
 
 def analyse(sc: dict[str, Any], res: Any) -> dict[str, Any]:
     """The row of one run (module docstring)."""
-    from granseg.dsmc.enskog_slab import enskog_conductivity
+    from granseg.gas_transport import enskog_conductivity
 
     pr = res.profiles
     phi = sc["system"]["phi"]

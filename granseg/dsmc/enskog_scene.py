@@ -16,8 +16,8 @@ from typing import Any, Mapping
 DEFAULTS: dict[str, dict[str, Any]] = {"enskog": {"contact0": 0.5}}
 
 
-def validate(spec: Mapping[str, Mapping[str, Any]]) -> None:
-    """Range checks of [enskog] (ValueError naming the key)."""
+def validate(spec: Mapping[str, Mapping[str, Any]], dense: bool) -> None:
+    """Range checks of [enskog] (ValueError naming the key); dense: the point's Scene.dense."""
     if "enskog" not in spec:
         return
     c0 = spec["enskog"]["contact0"]
@@ -26,6 +26,6 @@ def validate(spec: Mapping[str, Mapping[str, Any]]) -> None:
     if not ok:
         raise ValueError(f"enskog.contact0 = {c0!r} is invalid; allowed: a number in [0, 1] "
                          "or 'consistent'")
-    if "geometry" not in spec or not (spec["effects"]["dense"] and spec["system"]["phi"] > 0):
+    if "geometry" not in spec or not dense:
         raise ValueError("enskog = {...} is invalid; allowed: only in a slab scene with "
                          "effects.dense = true and system.phi > 0 (spatial Enskog collisions)")

@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from .. import chain
+from ..gas_transport import closures, contact_coupling, contact_distance, enskog_conductivity
 from .slab_layout import CELL, PARAMS
 
 #: Time constant (1/nu) of the moving average of the cell densities that chi is read at.
@@ -40,18 +40,6 @@ CHI_WINDOW = 5.0
 PHI_CAP = 0.6
 #: Allowed values of enskog.contact0 besides a number in [0, 1].
 CONTACT_CONSISTENT = "consistent"
-#: Dilute hard-sphere conductivity, first Sonine, (75/64) sqrt(1/pi) (units k/sigma^2
-#: sqrt(kT/m)), and the ratio of the converged to the first Sonine value (Chapman & Cowling
-#: 10.21: 1.025; 1.02513 converged): docs/DSMC.md, "Enskog slab", check 3.
-KAPPA0_FIRST = 75.0 / (64.0 * math.sqrt(math.pi))
-KAPPA_SONINE = 1.0252
-
-
-def wants_enskog(scene: Any) -> bool:
-    """Spatial Enskog collisions: a dense slab scene (effects.dense and phi > 0)."""
-    return bool(scene["effects"]["dense"] and scene.system()["phi"] > 0)
-
-
 def reduced_diameter(d: int, phi: float) -> float:
     """n sigma^d = phi / v_d(1/2) with v_d(r) = pi^(d/2) r^d / Gamma(d/2 + 1)."""
     return phi * 2.0 ** d * math.gamma(d / 2 + 1) / math.pi ** (d / 2)
@@ -65,13 +53,12 @@ def full_solid_angle(d: int) -> float:
 def contact_values(d: int, phi: np.ndarray, omega: float) -> tuple[np.ndarray, np.ndarray]:
     """chi (7.2), chi0 (7.3) at the solid fractions phi (capped at PHI_CAP), from the
     generated closures."""
-    mod = chain.kernels(d)
     ph = np.clip(np.asarray(phi, float), 0.0, PHI_CAP)
     chi = np.empty_like(ph)
     chi0 = np.empty_like(ph)
     for k, x in enumerate(ph):
-        c, _dc, c0, _dc0, _dmu = mod.closures(float(x), float(omega))
-        chi[k], chi0[k] = c, c0
+        cl = closures(d, x, omega)
+        chi[k], chi0[k] = cl.chi, cl.chi0
     return chi, chi0
 
 
@@ -87,44 +74,9 @@ def contact0_consistent(d: int, phi: float, omega: float) -> float:
     if d != 3:
         raise ValueError(f"enskog.contact0 = {CONTACT_CONSISTENT!r} needs system.d = 3 "
                          "(the closures give the chemical potential (7.4) for spheres only)")
-    _c, _dc, chi0, dchi0, dmu0 = chain.kernels(d).closures(float(phi), float(omega))
-    K = 2.0 ** d * phi * ((1.0 + omega) / 2.0) ** d
-    return float((dmu0 / K - chi0) / (phi * dchi0))
-
-
-def enskog_conductivity(phi: np.ndarray) -> np.ndarray:
-    """Elastic Enskog thermal conductivity of hard spheres, kappa/sqrt(T) in the slab's units
-    (k/sigma^2 sqrt(k/m)), at the solid fractions phi (chi (7.2) of the generated closures):
-
-        kappa = kappa0 [K (1 + 3/5 y)^2 + 32/(25 pi) y^2] / chi,   y = b rho chi = 4 phi chi,
-
-    kappa0 = KAPPA0_FIRST the dilute first Sonine value, K = KAPPA_SONINE. (1 + 3/5 y)/chi is
-    the kinetic part (the Enskog source of f^(1) is the Boltzmann one times 1 + 3/5 y, its
-    collision operator chi times the Boltzmann one), the second 3/5 y (1 + 3/5 y)/chi the
-    collisional transfer carried by f^(1); both depend on f^(1) only through its first Sonine
-    coefficient, so both take the dilute higher-Sonine factor K exactly. The last term is the
-    collisional transfer carried by the local Maxwellian, free of any Sonine truncation.
-    This is Chapman & Cowling 16.52, kappa = K kappa0 [1 + 6/5 y + 0.7575 y^2]/chi
-    (0.7575 = 9/25 + 32/(25 pi K)). d = 3.
-
-    Approximation: exact Enskog theory (up to K's 2e-5) at first order in the gradients. A
-    Fourier flow at lambda |d ln T/dz| = eps carries a flux of relative order eps^2 below it:
-    0.6 % (dilute) and 1.2 % (phi = 0.1) at eps = 0.075 (docs/FINDINGS.md F16)."""
-    kinetic, collisional = enskog_conductivity_parts(phi)
-    return kinetic + collisional
-
-
-def enskog_conductivity_parts(phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(kinetic, collisional) parts of `enskog_conductivity` at the solid fractions phi:
-    kappa0 K (1 + 3/5 y)/chi, and kappa0 [K 3/5 y (1 + 3/5 y) + 32/(25 pi) y^2]/chi (the
-    transfer carried by f^(1) and by the local Maxwellian)."""
-    ph = np.asarray(phi, float)
-    chi, _ = contact_values(3, ph, 1.0)
-    y = 4.0 * ph * chi
-    kinetic = KAPPA0_FIRST * KAPPA_SONINE * (1.0 + 0.6 * y) / chi
-    collisional = KAPPA0_FIRST * (KAPPA_SONINE * 0.6 * y * (1.0 + 0.6 * y)
-                                  + 32.0 / (25.0 * math.pi) * y ** 2) / chi
-    return kinetic, collisional
+    cl = closures(d, phi, omega)
+    K = contact_coupling(d, phi, omega)
+    return float((cl.dmu0 / K - cl.chi0) / (phi * cl.dchi0))
 
 
 def conductivity_ratio(phi_ref: float, pr: dict[str, np.ndarray], bulk: np.ndarray,
@@ -156,9 +108,9 @@ def configure(p: np.ndarray, scene: Any, vcell: float) -> None:
     Od = full_solid_angle(d)
     dt = scene["budget"]["dt"]
     p[PARAMS["cgg"]] = 0.5 * Od * dt / vcell
-    p[PARAMS["cig"]] = Od * (0.5 * (1.0 + om)) ** (d - 1) * dt / vcell
+    p[PARAMS["cig"]] = Od * contact_distance(om) ** (d - 1) * dt / vcell
     p[PARAMS["sigma"]] = sig
-    p[PARAMS["sigma12"]] = 0.5 * (1.0 + om) * sig
+    p[PARAMS["sigma12"]] = contact_distance(om) * sig
     c0 = scene.spec.get("enskog", {}).get("contact0", 0.5)
     p[PARAMS["contact0"]] = contact0_consistent(d, phi, om) if c0 == CONTACT_CONSISTENT \
         else float(c0)

@@ -78,7 +78,7 @@ def spec_for(scene: Scene) -> KernelSpec:
         thermostat=bool(heated),
         intruders=bool(intruders),
         positions=bool(ob["D0"] and intruders),
-        dense=bool(ef["dense"] and sy["phi"] > 0),
+        dense=scene.dense,
         energy_loss=bool(ob["cooling_rate"]),
         recollisions=bool(ob["recollisions"]),
     )

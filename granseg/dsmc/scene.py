@@ -140,6 +140,11 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
                "<= budget.intruders", ob["subensembles"])
 
 
+def is_dense(spec: Mapping[str, Mapping[str, Any]]) -> bool:
+    """A dense point (the one definition, see Scene.dense): effects.dense and phi > 0."""
+    return bool(spec["effects"]["dense"] and spec["system"]["phi"] > 0)
+
+
 def _is_num(x: Any) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
@@ -171,6 +176,12 @@ class Scene:
     def geometry(self) -> str:
         """'homogeneous', or the slab geometry's kind ('slab', 'periodic')."""
         return self.spec["geometry"]["kind"] if "geometry" in self.spec else "homogeneous"
+
+    @property
+    def dense(self) -> bool:
+        """Enskog collisions (contact values chi, chi0 of (7.2), (7.3); in a slab the
+        spatial Enskog collisions): effects.dense with system.phi > 0."""
+        return is_dense(self.spec)
 
     @property
     def is_sweep(self) -> bool:
@@ -263,7 +274,7 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
             trial["system"]["alpha0"] = trial["system"]["alpha"]
         if "geometry" in trial:
             slab_scene.validate(trial)
-        enskog_scene.validate(trial)
+        enskog_scene.validate(trial, is_dense(trial))
         _validate_point(trial)
     name = str(raw.get("name", "scene"))
     return Scene(name=name, spec=spec, sweep=sweep, description=str(raw.get("description", "")))

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..gas_transport import contact_distance, mass_ratio
 from ..reference_state import reference_state
 from .kernels import spec_for
 from .layout import CARRY, COUNTS, PARAMS, gas_row, intruder_row
@@ -113,7 +114,7 @@ def setup(scene: Scene) -> Setup:
     """Constants and block layout of a single-point scene."""
     sy, b, ob, ef = scene.system(), scene["budget"], scene["observables"], scene["effects"]
     d, M, om = int(sy["d"]), sy["M"], sy["omega"]
-    ref = reference_state(d, M, om, sy["phi"] if ef["dense"] else 0.0, sy["alpha"],
+    ref = reference_state(d, M, om, sy["phi"] if scene.dense else 0.0, sy["alpha"],
                           sy["alpha0"])
     xi2 = ref.zeta_star * T_TARGET if ef["thermostat"] else 0.0  # xi^2 = zeta T/m, nu = 1
     dt = b["dt"]
@@ -124,10 +125,10 @@ def setup(scene: Scene) -> Setup:
     params[PARAMS.dt] = dt
     params[PARAMS.s2] = xi2 * dt
     params[PARAMS.cgg] = 0.5 * Bd * dt * fgg  # x (gas particles of the group)
-    params[PARAMS.cig] = Bd * (0.5 * (1.0 + om)) ** (d - 1) * dt * fig  # x (its intruders)
+    params[PARAMS.cig] = Bd * contact_distance(om) ** (d - 1) * dt * fig  # x (its intruders)
     params[PARAMS.alpha] = sy["alpha"]
     params[PARAMS.alpha0] = sy["alpha0"]
-    params[PARAMS.mu] = 1.0 / (1.0 + M)
+    params[PARAMS.mu] = mass_ratio(M)
     params[PARAMS.chi] = ref.chi
     params[PARAMS.chi0] = ref.chi0
     spb = max(1, round(b["sample_every"] / dt))

@@ -25,6 +25,8 @@ import numpy as np
 import scipy.linalg
 
 from .. import coefficients, thermal_diffusion_factor
+from ..gas_transport import contact_distance, mass_ratio
+from ..parameters import COMPARE_ORDERS
 from ..reference_state import reference_state
 from . import checkpoint, enskog_slab
 from .outputs import RunFiles, _replace, write_result
@@ -35,8 +37,6 @@ from .slab_kernels import SlabSpec, load
 from .slab_layout import CELL, COUNTS, PARAMS, PROFILE, TALLY
 from .statistics import CorrelatedError, correlated_mean_error, json_summary
 
-#: Sonine orders of the theory printed beside the measured Lambda.
-THEORY_ORDERS = (1, 2)
 #: Enskog slab: the bulk also starts this many sigma12 from each wall. An intruder within
 #: sigma12 of a wall has gas partners on one side only and is pushed onto it; the adsorbed
 #: layer and the depleted shell behind it span ~1.5 sigma12 (measured at phi = 0.2,
@@ -54,7 +54,7 @@ def spec_for(scene: Scene) -> SlabSpec:
         intruders=bool(ob["gamma"] and b["intruders"] > 0),
         gravity=bool(scene["field"]["g"] > 0),
         walls=scene.geometry == "slab",
-        enskog=enskog_slab.wants_enskog(scene),
+        enskog=scene.dense,
     )
 
 
@@ -82,7 +82,7 @@ class SlabSetup:
 def setup(scene: Scene) -> SlabSetup:
     sy, b, geo, w = scene.system(), scene["budget"], scene["geometry"], scene["walls"]
     d, M, om = int(sy["d"]), sy["M"], sy["omega"]
-    enskog = enskog_slab.wants_enskog(scene)
+    enskog = scene.dense
     phi = float(sy["phi"]) if enskog else 0.0
     ref = reference_state(d, M, om, phi, sy["alpha"], sy["alpha0"])
     Bd = solid_angle_factor(d)
@@ -94,7 +94,7 @@ def setup(scene: Scene) -> SlabSetup:
     area = N / L  # n_ref = 1
     vcell = area * dz
     dt = b["dt"]
-    sigma12 = 0.5 * (1.0 + om)
+    sigma12 = contact_distance(om)
     p = np.zeros(len(PARAMS))
     p[PARAMS["dt"]] = dt
     p[PARAMS["L"]] = L
@@ -102,7 +102,7 @@ def setup(scene: Scene) -> SlabSetup:
     p[PARAMS["cig"]] = Bd * sigma12 ** (d - 1) * dt / vcell
     p[PARAMS["alpha"]] = sy["alpha"]
     p[PARAMS["alpha0"]] = sy["alpha0"]
-    p[PARAMS["mu"]] = 1.0 / (1.0 + M)
+    p[PARAMS["mu"]] = mass_ratio(M)
     p[PARAMS["M"]] = M
     p[PARAMS["T_bottom"]] = w["T_bottom"]
     p[PARAMS["T_top"]] = w["T_top"]
@@ -564,7 +564,7 @@ def statistics(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> 
             lo = max(lo, geo["intruder_margin"] * ell0[0])
             hi = max(hi, geo["intruder_margin"] * ell0[-1])
             if spec.enskog:  # the intruders' wall layer (docs/FINDINGS.md F24)
-                wall = WALL_LAYER_SIGMA12 * 0.5 * (1.0 + sy["omega"]) \
+                wall = WALL_LAYER_SIGMA12 * contact_distance(sy["omega"]) \
                     * enskog_slab.reduced_diameter(su.d, su.phi)
                 lo, hi = max(lo, wall), max(hi, wall)
         bulk = (zc >= lo) & (zc <= su.L - hi)
@@ -633,7 +633,7 @@ def _intruder_length(pr, sy, su: SlabSetup) -> np.ndarray:
     """The intruder's velocity persistence length sqrt(T0/m0)/nu_v per cell, with nu_v =
     nu_coll,0 mu (1 + alpha0)/2 its momentum relaxation rate (the mean impulse of a hard-sphere
     collision is mu (1 + alpha0) g/2): over this length an intruder still remembers the wall."""
-    mu = 1.0 / (1.0 + su.M)
+    mu = mass_ratio(su.M)
     nu_v = pr["nu_ig"] * mu * (1.0 + sy["alpha0"]) / 2.0
     with np.errstate(invalid="ignore", divide="ignore"):
         ell = np.sqrt(np.abs(pr["T0"]) / su.M) / nu_v
@@ -695,7 +695,7 @@ def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabS
                              f"{res.curvature:.3g} ± {res.curvature_err:.2g})")
     else:
         res.Lambda_status = "measured"
-    for order in THEORY_ORDERS:
+    for order in COMPARE_ORDERS:
         try:
             res.Lambda_theory[str(order)] = float(thermal_diffusion_factor(
                 d=su.d, M=sy["M"], omega=sy["omega"], phi=res.phi_bulk, alpha=sy["alpha"],

@@ -218,6 +218,24 @@ def dmu0(phi, omega):
     return phi * mp.diff(lambda x: mu0_excess(x, omega), phi)
 
 
+@_hp
+def contact_weight(phi, omega):
+    """(4π/3) n sigma12^3 = (1 + ω)^3 φ: the weight of the intruder-gas contact in the
+    collisional transfer and in the excess chemical potential (spheres)."""
+    return (1 + mp.mpf(omega)) ** 3 * mp.mpf(phi)
+
+
+@_hp
+def enskog_conductivity(phi, sonine=mp.mpf("1.0252")):
+    """Elastic Enskog conductivity of spheres, Chapman & Cowling 16.52, kappa/sqrt(T) in
+    units k/sigma^2 sqrt(k/m): sonine (75/64) π^(-1/2) [1 + 6/5 y + 0.7575 y^2]/chi,
+    y = 4 φ chi (Carnahan-Starling chi; sonine the dilute higher-Sonine factor)."""
+    chi = chi_cs(phi)
+    y = 4 * mp.mpf(phi) * chi
+    return sonine * mp.mpf(75) / 64 / mp.sqrt(mp.pi) * (1 + mp.mpf(6) / 5 * y
+                                                          + mp.mpf("0.7575") * y**2) / chi
+
+
 # --------------------------------------------------------------------------------------
 # The reduced coefficients
 # --------------------------------------------------------------------------------------
@@ -227,7 +245,7 @@ def sources(M, omega, phi):
     M, w, phi = mp.mpf(M), mp.mpf(omega), mp.mpf(phi)
     M1, M2 = M / (1 + M), 1 / (1 + M)
     chi0 = chi0_bmcsl(phi, w)
-    kappa = (1 + w) ** 3 * phi * chi0  # (4π/3) n sigma12^3 chi0
+    kappa = contact_weight(phi, w) * chi0  # (4π/3) n sigma12^3 chi0
     return {
         "D0_star": (mp.mpf(1), mp.mpf(0)),
         "D_star": (dmu0(phi, w) - M * beta_cs(phi), mp.mpf(0)),
