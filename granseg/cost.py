@@ -260,7 +260,7 @@ def _warm_kernel(sc) -> None:
     """Compile (or load from numba's cache) the rung's kernel outside the timed run, by one
     block of the same scene without output: JIT is a one-off cost, not the rung's."""
     from .dsmc import simulate
-    from .dsmc.kernels import spec_for
+    from .dsmc.homogeneous.spec import spec_for
     spec = repr(spec_for(sc))
     if spec not in _WARMED:
         simulate(sc, progress=False, max_blocks=1)

@@ -16,10 +16,11 @@ import pytest
 from scipy.stats import binom
 
 from granseg.dsmc import load_scene, simulate
-from granseg.dsmc.kernels import load, spec_for
-from granseg.dsmc.layout import gas_row
+from granseg.dsmc.homogeneous.spec import spec_for
+from granseg.dsmc.kernels import load
+from granseg.dsmc.homogeneous.layout import gas_row
 from granseg.dsmc.rng import streams
-from granseg.dsmc.setup import group_bounds, pair_rate_factors, regroup_chunks, setup
+from granseg.dsmc.homogeneous.setup import group_bounds, pair_rate_factors, regroup_chunks, setup
 
 
 def point(group_size, **kw):

@@ -5,9 +5,10 @@ import numpy as np
 import pytest
 
 from granseg.dsmc import load_scene, simulate
-from granseg.dsmc.kernels import load, load_sampler, render, spec_for
-from granseg.dsmc.layout import COUNTS
-from granseg.dsmc.setup import initial_state, setup, velocities
+from granseg.dsmc.homogeneous.spec import spec_for
+from granseg.dsmc.kernels import load, load_sampler, render
+from granseg.dsmc.homogeneous.layout import COUNTS
+from granseg.dsmc.homogeneous.setup import initial_state, setup, velocities
 
 
 def scene(**kw):

@@ -173,7 +173,7 @@ def test_cli_memory_error(tmp_path, capsys, monkeypatch):
     def oom(*args, **kwargs):
         raise MemoryError()
 
-    monkeypatch.setattr(importlib.import_module("granseg.dsmc.run"), "simulate", oom)
+    monkeypatch.setattr(importlib.import_module("granseg.dsmc.dispatch"), "simulate", oom)
     err = _one_line_exit_2(["simulate", "mu2", "--set", "sweep.M=[2.0]", "--set",
                             "sweep.alpha=[0.9]", "--out", str(tmp_path)], capsys)
     assert "out of memory" in err and "budget.particles" in err

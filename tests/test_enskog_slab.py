@@ -1,4 +1,4 @@
-"""Checks of the spatial Enskog collisions of the slab DSMC (granseg.dsmc.enskog_slab).
+"""Checks of the spatial Enskog collisions of the slab DSMC (granseg.dsmc.slab.enskog).
 
 Errors are one standard error (batch means; re-blocked jackknife for fitted numbers). Default
 run (small, seeded):
@@ -23,10 +23,10 @@ import numpy as np
 import pytest
 
 from granseg.dsmc import load_scene, simulate
-from granseg.dsmc.enskog_slab import (contact0_consistent, contact_values,
-                                      reduced_diameter)
-from granseg.dsmc.slab_kernels import render
-from granseg.dsmc.slab_run import spec_for
+from granseg.dsmc.kernels import render
+from granseg.dsmc.slab.enskog import contact0_consistent, contact_values
+from granseg.dsmc.slab.spec import spec_for
+from granseg.dsmc.units import reduced_diameter
 from granseg.gas_transport import enskog_conductivity
 from granseg.reference_state import reference_state
 from tests.reference.periodic_box import assert_box_matches_homogeneous
@@ -116,16 +116,17 @@ def box_mode_d0(scene, amplitude=0.8, cycles=12, cycle_time=8.0, fit_from=1.0, s
     of the cycles' rates."""
     from scipy.optimize import curve_fit
 
-    from granseg.dsmc import enskog_slab
-    from granseg.dsmc.slab_kernels import load
-    from granseg.dsmc.slab_layout import PROFILE
-    from granseg.dsmc.slab_run import _remove_drift, _work, initial_state, setup
+    from granseg.dsmc.kernels import load
+    from granseg.dsmc.slab import enskog
+    from granseg.dsmc.slab.layout import PROFILE
+    from granseg.dsmc.slab.setup import initial_state, setup, work_arrays
+    from granseg.dsmc.slab.thermostat import remove_drift
 
     sc = load_scene(scene)
     su, spec = setup(sc), spec_for(sc)
     kern = load(spec)
     st = initial_state(sc, su, spec)
-    work, p, d = _work(su, st), su.params, su.d
+    work, p, d = work_arrays(su, st), su.params, su.d
     prof = np.zeros((su.ncell, len(PROFILE)))
     se = su.steps_per_block * sc["budget"]["dt"]
 
@@ -133,10 +134,10 @@ def box_mode_d0(scene, amplitude=0.8, cycles=12, cycle_time=8.0, fit_from=1.0, s
         st["step"] = np.int64(kern.advance(su.steps_per_block, int(st["step"]), st["gas"],
                                            st["intr"], st["rng"], st["cells"], st["tally"],
                                            st["counts"], p, *work))
-        _remove_drift(st, d)
+        remove_drift(st, d)
         prof[:] = 0.0
         kern.sample(st["gas"], st["intr"], su.ncell, su.L, prof)
-        enskog_slab.update(st, prof[:, PROFILE["n"]], su.vcell, se, sc)
+        enskog.update(st, prof[:, PROFILE["n"]], su.vcell, se, sc)
         return float(np.mean(st["gas"][:, :d] ** 2))  # T (m = 1)
 
     for _ in range(su.n_equil):

@@ -95,20 +95,20 @@ def test_white_noise_hides_a_slow_mode_from_the_window_but_not_from_the_floor():
 
 @pytest.fixture(scope="module")
 def flat_slab():
-    from granseg.dsmc import slab_run
+    from granseg.dsmc.slab import setup as slab_setup
     from granseg.dsmc.scene import load_scene
     sc = load_scene({"name": "t",
                      "system": {"d": 3, "M": 2.0, "omega": 1.0, "alpha": 1.0, "alpha0": 1.0},
                      "geometry": {"kind": "slab", "length": 20.0, "cells": 80},
                      "budget": {"particles": 1000, "intruders": 1000}})
-    return sc, slab_run.setup(sc)
+    return sc, slab_setup.setup(sc)
 
 
 def test_mode_time_of_a_flat_profile_is_L2_over_pi2_D(flat_slab):
     """Uniform n = 1, T = 1/2 and n0: the slowest mode is L^2/(pi^2 D) with
     D = D0* T/(m0 nu), nu = sqrt(2T) (E4), to the grid's O((pi dz/L)^2)."""
     import granseg
-    from granseg.dsmc.slab_run import intruder_mode_time
+    from granseg.dsmc.slab.slow_modes import intruder_mode_time
     sc, su = flat_slab
     one = np.ones(su.ncell)
     pr = {"n": one, "T": 0.5 * one, "n0": one}
@@ -126,7 +126,7 @@ def test_wall_reservoirs_slow_the_mode_as_the_continuum_predicts(flat_slab):
     the reservoirs, cot(k L'/2) = k l_w, so tau = 1/(D k^2) exceeds the flat L^2/(pi^2 D)
     (here l_w = 0.3 L': x2.3); the grid's answer agrees within 1 %."""
     from scipy.optimize import brentq
-    from granseg.dsmc.slab_run import intruder_mode_time
+    from granseg.dsmc.slab.slow_modes import intruder_mode_time
     sc, su = flat_slab
     n0 = np.ones(su.ncell)
     Lp = su.L - su.dz  # from the centre of one wall cell to the other's

@@ -1,5 +1,5 @@
 """Checks of the slab DSMC against physics (small, seeded runs; errors are one standard error
-from re-blocked batch jackknives, see granseg.dsmc.slab_run).
+from re-blocked batch jackknives, see granseg.dsmc.slab.profiles).
 
 Default run (each well under 20 s on one free core):
 * periodic box = homogeneous DSMC: gamma and the collision frequencies per particle agree

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from granseg.dsmc import load_scene, simulate
-from granseg.dsmc.slab_kernels import render
-from granseg.dsmc.slab_run import spec_for
+from granseg.dsmc.kernels import render
+from granseg.dsmc.slab.spec import spec_for
 
 SMALL = {"name": "slab_small", "system": {"d": 3, "M": 2.0, "omega": 1.3, "alpha": 0.8},
          "effects": {"dense": False},

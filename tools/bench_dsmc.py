@@ -33,12 +33,13 @@ from pathlib import Path
 import numpy as np
 from numba import njit, prange
 
-from granseg.dsmc.kernels import load, spec_for
-from granseg.dsmc.layout import COUNTS
-from granseg.dsmc.run import Workspace, Sampler, run_block
+from granseg.dsmc.homogeneous.analysis import TS_SCALARS
+from granseg.dsmc.homogeneous.layout import COUNTS
+from granseg.dsmc.homogeneous.run import Workspace, Sampler, run_block
+from granseg.dsmc.homogeneous.spec import spec_for
+from granseg.dsmc.kernels import load
 from granseg.dsmc.scene import load_scene
-from granseg.dsmc.setup import initial_state, setup
-from granseg.dsmc.statistics import TS_SCALARS
+from granseg.dsmc.homogeneous.setup import initial_state, setup
 from granseg.dsmc.threads import use_threads
 from tools import dsmc_baseline_numpy
 
@@ -250,17 +251,19 @@ def slab_rate(n: int, seconds: float, raw: dict | None = None) -> float:
     """Collisions per CPU-second of the slab kernel at the fig2 point omega = 1.6 (the
     shipped geometry: L = 50 mean free paths, 250 cells, walls 0.8/0.25, dt = 0.025/nu),
     or at the slab scene raw."""
-    from granseg.dsmc import slab_run as sr
-    from granseg.dsmc.slab_layout import TALLY
+    from granseg.dsmc.kernels import load as load_kernel
+    from granseg.dsmc.slab import setup as sr
+    from granseg.dsmc.slab.layout import TALLY
+    from granseg.dsmc.slab.spec import spec_for as slab_spec
     from granseg.figures.slab_lambda import scene_for
 
     raw = raw or scene_for(1.6, 0.7, 0.7, 0.0, "long", 1)
     raw["budget"].update(particles=n, intruders=n)
     sc = load_scene(raw)
-    su, spec = sr.setup(sc), sr.spec_for(sc)
+    su, spec = sr.setup(sc), slab_spec(sc)
     st = sr.initial_state(sc, su, spec)
-    k = sr.load(spec)
-    work = sr._work(su, st)
+    k = load_kernel(spec)
+    work = sr.work_arrays(su, st)
     args = lambda: (st["gas"], st["intr"], st["rng"], st["cells"], st["tally"],  # noqa: E731
                     st["counts"], su.params, *work)
     step = k.advance(200, 0, *args())

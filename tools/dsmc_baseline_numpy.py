@@ -14,10 +14,10 @@ import time
 
 import numpy as np
 
-from granseg.dsmc.kernels import spec_for
-from granseg.dsmc.layout import CARRY, PARAMS
+from granseg.dsmc.homogeneous.layout import CARRY, PARAMS
+from granseg.dsmc.homogeneous.spec import spec_for
 from granseg.dsmc.scene import load_scene
-from granseg.dsmc.setup import initial_state, setup, velocities
+from granseg.dsmc.homogeneous.setup import initial_state, setup, velocities
 
 
 def _directions(rng: np.random.Generator, gvec: np.ndarray, gn: np.ndarray) -> np.ndarray:

@@ -63,8 +63,9 @@ def estimate(ts: dict, sc: dict, batches: int, K: int, floor: bool) -> dict[str,
     """gamma and D0* of one stored run with a given batch count and sub-ensemble count
     (K divides the recorded sub-ensembles: groups k mod K are merged)."""
     from granseg.dsmc.scene import load_scene
-    from granseg.dsmc.setup import setup
-    from granseg.dsmc.statistics import batch_mean, batch_ratio, d0_star, production_batches
+    from granseg.dsmc.homogeneous.analysis import d0_star
+    from granseg.dsmc.homogeneous.setup import setup
+    from granseg.dsmc.statistics import batch_mean, batch_ratio, production_batches
     scn = load_scene(sc)
     su = setup(scn)
     ne = su.n_equil

@@ -83,7 +83,8 @@ def _slope(x: np.ndarray, y: np.ndarray, w: np.ndarray) -> tuple[float, float]:
 def analyse(sc: dict[str, Any], pr: dict[str, np.ndarray]) -> dict[str, float]:
     """The ratios of the module docstring from a run's profiles."""
     from granseg import chain
-    from granseg.dsmc.enskog_slab import contact0_consistent, reduced_diameter
+    from granseg.dsmc.slab.enskog import contact0_consistent
+    from granseg.dsmc.units import reduced_diameter
 
     sy = sc["system"]
     phi, om, M, g = sy["phi"], sy["omega"], sy["M"], sc["field"]["g"]

@@ -1,17 +1,20 @@
-"""DSMC of the homogeneous Enskog(-Lorentz) equation for an intruder in a heated granular gas.
+"""DSMC of the Enskog(-Lorentz) equation for an intruder in a heated granular gas.
 
-    simulate(scene)        one Scene (or a TOML path, built-in name or dict) -> Result
+    simulate(scene)        one Scene (or a TOML path, built-in name or dict) -> its result:
+                           Result (homogeneous box: gamma, zeta*, a2, D0*) or SlabResult
+                           (walled slab or periodic box: the thermal diffusion factor Lambda)
     run_campaign(scene)    every point of a sweep, on local processes or a Dask cluster
     load_scene(scene)      parse and validate a scene: the one conversion to a Scene
 
-Modules, one job each: scene (Scene: parse, validate, sweep points), layout (named slots
-of the state arrays), kernels (+ templates/: one fragment per operator), setup (constants
-and initial state), rng (seeding), run (the loop), statistics (estimators, Result),
-outputs (files), checkpoint, campaign, cli. See docs/DSMC.md.
+A core (scene, dispatch, results, statistics, kernels + templates/, layout, units, rng,
+threads, checkpoint, outputs, campaign, cli) and one wing per geometry: homogeneous/ and
+slab/. See docs/DSMC.md, "Module layout".
 """
 from .campaign import run_campaign
-from .run import simulate
+from .dispatch import simulate
+from .homogeneous.analysis import Result
 from .scene import Scene, builtin_names, load_scene
-from .statistics import Result
+from .slab.result import SlabResult
 
-__all__ = ["simulate", "run_campaign", "load_scene", "Scene", "Result", "builtin_names"]
+__all__ = ["simulate", "run_campaign", "load_scene", "Scene", "Result", "SlabResult",
+           "builtin_names"]

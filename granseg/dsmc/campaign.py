@@ -14,8 +14,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from .scene import Scene, load_scene
-from .run import simulate
-from .statistics import Result
+from .dispatch import AnyResult, simulate
 
 #: Seconds to wait for a Dask scheduler before giving up with an OSError.
 SCHEDULER_CONNECT_TIMEOUT = 5.0
@@ -42,7 +41,7 @@ def expand(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]",
     return out
 
 
-def _run_point(scene: Scene, out: str | None, resume: bool, threads: int | None) -> Result:
+def _run_point(scene: Scene, out: str | None, resume: bool, threads: int | None) -> AnyResult:
     return simulate(scene, out=out, resume=resume, progress=False, threads=threads)
 
 
@@ -50,7 +49,7 @@ def run_campaign(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]
                  overrides: Mapping[str, Any] | None = None, scheduler: str | None = None,
                  workers: int | None = None, out: "str | Path | None" = None,
                  resume: bool = False, progress: bool = True,
-                 threads: int | None = None) -> list[Result]:
+                 threads: int | None = None) -> list[AnyResult]:
     """Run every point of `scenes`; results in point order.
 
     scheduler: a Dask scheduler address (``tcp://...``) or a distributed.Client; None runs
@@ -90,7 +89,7 @@ def _progress(futs: Iterable[cf.Future], enabled: bool) -> None:
 
 
 def _run_dask(points: list[Scene], scheduler: Any, out: str | None,
-              resume: bool, threads: int | None) -> list[Result]:
+              resume: bool, threads: int | None) -> list[AnyResult]:
     from distributed import Client
 
     client = scheduler if isinstance(scheduler, Client) else \

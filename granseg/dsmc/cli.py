@@ -75,7 +75,7 @@ def _one_line(exc: BaseException) -> str:
 def run(args: argparse.Namespace) -> int:
     """Execute ``simulate``; returns the exit code (2 on bad input or an OS error)."""
     from .campaign import check_workers, expand, run_campaign
-    from .run import simulate
+    from .dispatch import simulate
     from .threads import check_threads
 
     try:

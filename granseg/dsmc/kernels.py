@@ -1,16 +1,18 @@
-"""Specialized DSMC kernels: render the jinja2 template for the operators a scene needs.
+"""The one kernel loader: render a spec's jinja2 template, cache it by content hash, import it.
 
-The scene decides which operators exist (:func:`spec_for`); the template emits a module
-containing only those (no thermostat code for free cooling, no streaming unless D0 is
-observed, no chi factor when dilute, no intruder loop without intruders, no energy tally
-without the cooling-rate observable). The rendered source is written once, under a name
-that is the hash of its text, to ``$GRANSEG_CACHE`` (default ``~/.cache/granseg``) and
-imported from there, so numba's ``cache=True`` reuses the machine code across processes.
+A spec (granseg.dsmc.homogeneous.spec.KernelSpec, granseg.dsmc.slab.spec.SlabSpec) names
+its template (``spec.template``), the operators the scene calls for (``spec.operators``)
+and the slot layouts the template reads (``spec.layouts()``); the template emits a module
+containing only those operators (no thermostat code for free cooling, no streaming unless
+D0 is observed, no chi factor when dilute, ...). The rendered source is written once,
+under a name that is the hash of its text, to ``$GRANSEG_CACHE`` (default
+``~/.cache/granseg``) and imported from there, so numba's ``cache=True`` reuses the machine
+code across processes.
 
-Templates: ``kernel.py.j2`` assembles the entry points from one fragment per operator
-(``rng.j2``, ``thermostat.j2``, ``streaming.j2``, ``collide.j2``); slot indices come from
-:mod:`granseg.dsmc.layout`. ``sampler.py.j2`` renders the random number generators alone,
-for tests of their distributions.
+Templates (templates/): ``kernel.py.j2`` (homogeneous) and ``slab.py.j2`` assemble their
+entry points from shared fragments (``rng.j2``, ``collide.j2``, ...) and their own
+(``thermostat.j2``, ``streaming.j2``, ``enskog_collide.j2``). ``sampler.py.j2`` renders the
+random number generators alone, for tests of their distributions.
 """
 from __future__ import annotations
 
@@ -19,69 +21,30 @@ import importlib.util
 import os
 import sys
 import threading
-from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
+from typing import Any, Hashable, Protocol
 
 import jinja2
-
-from . import layout
-from .scene import Scene
 
 _TEMPLATES = Path(__file__).with_name("templates")
 _LOCK = threading.Lock()
 _LOADED: dict[str, ModuleType] = {}
-_BY_SPEC: dict[KernelSpec, ModuleType] = {}  # filled below: one render per spec and process
+_BY_SPEC: dict[Hashable, ModuleType] = {}  # one render per spec and process
 
 
-@dataclass(frozen=True)
-class KernelSpec:
-    """The switches of the template; equal specs share one compiled kernel."""
+class Spec(Protocol):
+    """What the loader needs of a kernel spec (a frozen dataclass of template switches)."""
 
-    d: int
-    thermostat: bool
-    intruders: bool
-    positions: bool
-    dense: bool
-    energy_loss: bool
-    recollisions: bool = False
+    template: str
 
     @property
-    def operators(self) -> list[str]:
-        ops = ["gas_gas_collisions"]
-        if self.dense:
-            ops.append("enskog_chi")
-        if self.thermostat:
-            ops.append("thermostat_kicks")
-        if self.intruders:
-            ops.append("intruder_gas_collisions")
-        if self.positions:
-            ops.append("intruder_streaming")
-        if self.energy_loss:
-            ops.append("energy_loss_tally")
-        if self.recollisions:
-            ops.append("recollision_tally")
-        return ops
+    def key(self) -> str: ...
 
     @property
-    def key(self) -> str:
-        return f"d{self.d}_" + "_".join(self.operators)
+    def operators(self) -> list[str]: ...
 
-
-def spec_for(scene: Scene) -> KernelSpec:
-    """Which operators the scene calls for."""
-    sy, ef, ob = scene.system(), scene["effects"], scene["observables"]
-    heated = ef["thermostat"] and not (sy["alpha"] == 1.0)  # xi^2 = zeta T/m = 0 at alpha = 1
-    intruders = (ob["gamma"] or ob["D0"]) and scene["budget"]["intruders"] > 0
-    return KernelSpec(
-        d=int(sy["d"]),
-        thermostat=bool(heated),
-        intruders=bool(intruders),
-        positions=bool(ob["D0"] and intruders),
-        dense=scene.dense,
-        energy_loss=bool(ob["cooling_rate"]),
-        recollisions=bool(ob["recollisions"]),
-    )
+    def layouts(self) -> dict[str, Any]: ...
 
 
 def _environment() -> jinja2.Environment:
@@ -92,11 +55,10 @@ def _environment() -> jinja2.Environment:
     )
 
 
-def render(spec: KernelSpec) -> str:
+def render(spec: Spec) -> str:
     """The kernel module's source for this spec."""
-    return _environment().get_template("kernel.py.j2").render(
-        key=spec.key, operators=spec.operators, **spec.__dict__,
-        **layout.template_context(spec.d, spec.recollisions))
+    return _environment().get_template(spec.template).render(
+        key=spec.key, operators=spec.operators, **spec.__dict__, **spec.layouts())
 
 
 def cache_dir() -> Path:
@@ -108,7 +70,7 @@ def cache_dir() -> Path:
     return path
 
 
-def load(spec: KernelSpec) -> ModuleType:
+def load(spec: Spec) -> ModuleType:
     """Render (if needed), write (once, atomically) and import the kernel module for spec.
 
     A process renders each spec once: later edits of the template do not reach a running

@@ -1,27 +1,18 @@
-"""Files of a run under ``out/<scene label>/``: checkpoint.npz, timeseries.csv, result.json.
-
-All are written atomically (temporary file + os.replace) as the run goes, so an
+"""Files and progress of a run: its directory ``out/<scene label>/``, atomic writes, result.json,
+the progress bar. Each geometry writes its own state files through these (checkpoint.npz,
+timeseries.csv or profiles.csv); all writes are atomic (temporary file + os.replace), so an
 interrupted run leaves the previous versions intact.
 """
 from __future__ import annotations
 
-import csv
-import io
 import json
 import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
-from . import checkpoint
 from .scene import Scene
-from .setup import Setup
-from .statistics import Result, zeta_star_series
-
-CSV_COLUMNS = ("t", "phase", "T", "T0", "gamma", "a2", "a2_0", "zeta_star", "coll_gg",
-               "coll_ig", "msd")
 
 
 @dataclass(frozen=True)
@@ -48,33 +39,26 @@ class RunFiles:
     def json(self) -> Path:
         return self.root / "result.json"
 
+    @property
+    def profiles(self) -> Path:
+        return self.root / "profiles.csv"
 
-def _replace(path: Path, text: str) -> None:
+
+def replace_atomic(path: Path, text: str) -> None:
+    """Write text to path atomically (temporary file + os.replace)."""
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(text)
     os.replace(tmp, path)
 
 
-def write_progress(files: RunFiles, st: dict[str, np.ndarray], arrs: dict[str, np.ndarray],
-                   scene_dict: dict[str, Any], su: Setup) -> None:
-    """Checkpoint (state + every sample) and the time series as CSV."""
-    checkpoint.save(files.checkpoint, {**st, **{f"ts_{k}": v for k, v in arrs.items()}},
-                    scene_dict, checkpoint.FORMAT_HOMOGENEOUS)
-    buf = io.StringIO()
-    w = csv.writer(buf)
-    w.writerow(CSV_COLUMNS)
-    T = arrs["T"]
-    zeta = zeta_star_series(arrs["eloss"], T, su.sample_every, st["gas"].shape[0], su.d)
-    msd = arrs["msd"].mean(axis=1) if arrs["msd"].size else None
-    f = lambda x: repr(float(x))  # noqa: E731  (shortest round-trip text)
-    for i in range(arrs["t"].size):
-        w.writerow([f"{arrs['t'][i]:.6g}", "equil" if i < su.n_equil else "prod", f(T[i]),
-                    f(arrs["T0"][i]), f(arrs["T0"][i] / T[i]), f(arrs["a2"][i]),
-                    f(arrs["a2_0"][i]), f(zeta[i]), int(arrs["coll_gg"][i]),
-                    int(arrs["coll_ig"][i]), "" if msd is None else f(msd[i])])
-    _replace(files.csv, buf.getvalue())
-
-
-def write_result(files: RunFiles, res: Result) -> None:
+def write_result(files: RunFiles, res: Any) -> None:
     """result.json: the statistics of a complete run."""
-    _replace(files.json, json.dumps(res.summary(), indent=2, sort_keys=True))
+    replace_atomic(files.json, json.dumps(res.summary(), indent=2, sort_keys=True))
+
+
+def progress_bar(sc: Scene, total: int, initial: int):
+    """The blocks' progress bar on stderr (tqdm; shown after 3 s) of one run."""
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, desc=sc.name, unit="block", file=sys.stderr,
+                delay=3.0, leave=False)

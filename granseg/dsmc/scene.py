@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any, Iterator, Mapping
 
 from ..parameters import M_RANGE, OMEGA_RANGE, PHI_MAX
-from . import enskog_scene, slab_scene
+from .slab import sections as slab_sections
 
 #: Defaults of every section; a key absent here is unknown.
 DEFAULTS: dict[str, dict[str, Any]] = {
@@ -42,11 +42,11 @@ DEFAULTS: dict[str, dict[str, Any]] = {
         "checkpoint_every": 30.0, "group_size": 4096, "regroup_every": 0.25,
     },
 }
-#: Optional sections of the slab geometry (granseg.dsmc.slab_scene); a scene that names
+#: Optional sections of the slab geometry (granseg.dsmc.slab.sections); a scene that names
 #: [geometry] gets all three with their defaults, a homogeneous scene none of them.
-SLAB_DEFAULTS = slab_scene.DEFAULTS
-#: Optional sections that exist only when named: [enskog] (granseg.dsmc.enskog_scene).
-OPTIONAL_DEFAULTS = enskog_scene.DEFAULTS
+SLAB_DEFAULTS = slab_sections.DEFAULTS
+#: Optional sections that exist only when named: [enskog] (granseg.dsmc.slab.sections).
+OPTIONAL_DEFAULTS = slab_sections.ENSKOG_DEFAULTS
 TOP_LEVEL = ({"name", "description", "sweep"} | set(DEFAULTS) | set(SLAB_DEFAULTS)
              | set(OPTIONAL_DEFAULTS))
 SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
@@ -273,8 +273,8 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
         if trial["system"]["alpha0"] is None:
             trial["system"]["alpha0"] = trial["system"]["alpha"]
         if "geometry" in trial:
-            slab_scene.validate(trial)
-        enskog_scene.validate(trial, is_dense(trial))
+            slab_sections.validate(trial)
+        slab_sections.validate_enskog(trial, is_dense(trial))
         _validate_point(trial)
     name = str(raw.get("name", "scene"))
     return Scene(name=name, spec=spec, sweep=sweep, description=str(raw.get("description", "")))

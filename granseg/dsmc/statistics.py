@@ -1,4 +1,4 @@
-"""Estimators and the statistics of a run: one estimator per quantity.
+"""Estimators: means and their errors from correlated series, one per kind of series.
 
 Errors are one standard error. Time series are strongly correlated sample to sample, so
 every error comes from batch means (contiguous blocks of the production run, each much
@@ -21,73 +21,15 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import asdict, dataclass, field
-from typing import Any
+from dataclasses import dataclass
 
 import numpy as np
 
-from .kernels import KernelSpec
-from .layout import COUNTS
-from .scene import Scene
-from .setup import Setup, totals
-
 #: Batch count floor and the shortest batch (1/nu) it may create (see the module docstring).
 MIN_BATCHES = 20
+
+
 BATCH_MIN_TIME = 1.0
-
-#: Scalars recorded once per block (the time series); "msd" holds one value per sub-ensemble.
-TS_SCALARS = ("t", "T", "T0", "a2", "a2_0", "eloss", "coll_gg", "coll_ig", "gmax", "gmax0")
-
-
-@dataclass
-class Result:
-    """Statistics of one run (errors: one standard error) plus its time series."""
-
-    scene: dict[str, Any]
-    seed: int
-    operators: list[str]
-    complete: bool
-    kernel: str = ""  # granseg_dsmc_kernel_<hash of the rendered source>
-    T: float = math.nan
-    T_err: float = math.nan
-    gamma: float = math.nan
-    gamma_err: float = math.nan
-    D0_star: float = math.nan
-    D0_star_err: float = math.nan
-    D_self: float = math.nan
-    zeta_star: float = math.nan
-    zeta_star_err: float = math.nan
-    zeta_star_gaussian: float = math.nan
-    a2: float = math.nan
-    a2_err: float = math.nan
-    a2_intruder: float = math.nan
-    a2_intruder_err: float = math.nan
-    nu_coll_gas: float = math.nan
-    nu_coll_intruder: float = math.nan
-    recollision_fraction: float = math.nan  # only with observables.recollisions
-    collisions: int = 0
-    acceptance: float = math.nan
-    exceedances: int = 0
-    steps: int = 0
-    wall_time: float = 0.0
-    timeseries: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
-
-    def summary(self) -> dict[str, Any]:
-        """Everything but the time series, JSON-ready."""
-        return json_summary(self, "timeseries")
-
-
-def json_summary(result: Any, bulky: str) -> dict[str, Any]:
-    """The fields of a result dataclass but the bulky one, NaN as None (JSON has no NaN);
-    shared by the homogeneous Result and the slab's SlabResult."""
-    out = {k: v for k, v in asdict(result).items() if k != bulky}
-    return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in out.items()}
-
-
-def temperature_and_a2(m2: float, m4: float, m: float, d: int) -> tuple[float, float]:
-    """T = m <V^2>/d and a2 = d/(d+2) <V^4>/<V^2>^2 - 1 from the moments m2 = <V^2>,
-    m4 = <V^4> (velocities in the gas frame)."""
-    return float(m * m2 / d), float(d / (d + 2) * m4 / m2**2 - 1.0)
 
 
 def production_batches(requested: int, n_samples: int, sample_every: float) -> int:
@@ -140,36 +82,11 @@ def msd_slopes(msd: np.ndarray, t_rel: np.ndarray, segment_of: np.ndarray,
     return np.array(out).reshape(-1, msd.shape[1])
 
 
-def d0_star(msd: np.ndarray, T: np.ndarray, M: float, d: int, sample_every: float,
-            blocks_per_segment: int, fit_from: float,
-            T_err: float = 0.0) -> tuple[float, float, float] | None:
-    """(D0*, its standard error, D_self) from the production samples' sub-ensemble MSDs.
-
-    msd (n, K), T (n,): production samples; complete MSD segments only. Each sub-ensemble's
-    slope, averaged over the segments, gives D_self by d<|dr|^2>/dt = 2 d D_self (E4) and
-    D0* = (m0 nu/T) D_self with nu = sqrt(2T) (E4); the error is the scatter of the K
-    sub-ensembles (independent intruders) with the error of T propagated. None when no
-    complete segment has a fit window.
-    """
-    n = msd.shape[0]
-    k = np.arange(n)
-    seg = k // blocks_per_segment
-    t_rel = (k % blocks_per_segment + 1) * sample_every
-    full = seg < n // blocks_per_segment
-    slopes = msd_slopes(msd[full], t_rel[full], seg[full], fit_from)
-    if not slopes.size:
-        return None
-    Tm = float(np.mean(T))
-    d_self = slopes.mean(axis=0) / (2 * d)  # d<|dr|^2>/dt = 2 d D_self  (E4)
-    dstar = M * math.sqrt(2 * Tm) / Tm * d_self  # D0* = (m0 nu/T) D_self (E4)
-    value = float(dstar.mean())
-    rel = dstar.std(ddof=1) / math.sqrt(dstar.size) / value
-    return value, float(value * math.hypot(rel, 0.5 * T_err / Tm)), float(d_self.mean())
-
-
 #: Fewer effective independent blocks than this and an error is flagged as unreliable: an
 #: error from B independent blocks is itself uncertain by ~1/sqrt(2(B - 1)) (+-27 % at 8).
 MIN_EFFECTIVE_BLOCKS = 8
+
+
 #: Sokal's window constant: the sum of the autocorrelation runs to the first lag W with
 #: W >= SOKAL_C tau_int(W) (truncation bias ~exp(-SOKAL_C) for an exponential decay).
 SOKAL_C = 5.0
@@ -294,65 +211,3 @@ def replica_consistency(values: np.ndarray, errors: np.ndarray, reference: float
             "chi2_dof": float(np.sum((v - v.mean()) ** 2 / e ** 2) / (v.size - 1)),
             "scatter_ratio": float(v.std(ddof=1) / np.sqrt(np.mean(e ** 2))),
             "mean": float(v.mean()), "reference": float(reference)}
-
-
-def zeta_star_series(eloss: np.ndarray, T: np.ndarray, sample_every: float, N: int,
-                     d: int) -> np.ndarray:
-    """zeta* per block, zeta = (dE/dt)/((d/2) N T) and zeta* = zeta/nu with nu = sqrt(2T)
-    (cf. (n5)), from the cumulative energy lost in gas-gas collisions at each sample."""
-    dE = np.diff(np.concatenate([[0.0], np.asarray(eloss, float)]))
-    return dE / sample_every / (0.5 * d * N * T) / np.sqrt(2 * T)
-
-
-def series_arrays(ts: dict[str, list]) -> dict[str, np.ndarray]:
-    """The recorded lists as arrays (msd: (samples, sub-ensembles))."""
-    out = {k: np.asarray(ts[k], dtype=float) for k in TS_SCALARS}
-    msd = np.asarray(ts["msd"], dtype=float)
-    out["msd"] = msd.reshape(len(ts["msd"]), -1) if msd.size else np.zeros((0, 0))
-    return out
-
-
-def statistics(sc: Scene, su: Setup, spec: KernelSpec, st: dict[str, np.ndarray],
-               arrs: dict[str, np.ndarray], complete: bool) -> Result:
-    """The Result of a run from its final state and its time series."""
-    b, ob = sc["budget"], sc["observables"]
-    res = Result(scene=sc.to_dict(), seed=b["seed"], operators=spec.operators,
-                 complete=complete, timeseries=arrs, steps=int(st["step"]))
-    c, _ = totals(st)
-    coll = c[COUNTS.coll_gg] + c[COUNTS.coll_ig]
-    res.collisions = int(coll)
-    res.acceptance = float(coll / max(1, c[COUNTS.cand_gg] + c[COUNTS.cand_ig]))
-    res.exceedances = int(c[COUNTS.exceed_gg] + c[COUNTS.exceed_ig])
-    if spec.recollisions:
-        res.recollision_fraction = float(c[COUNTS.recoll_gg] / max(1, c[COUNTS.coll_gg]))
-    res.zeta_star_gaussian = su.zeta_star_gaussian
-    ne = su.n_equil
-    n = arrs["t"].size
-    if n <= ne:
-        return res
-    se = su.sample_every
-    nb = production_batches(b["batches"], n - ne, se)
-    prod = slice(ne, n)
-    T = arrs["T"][prod]
-    res.T, res.T_err = batch_mean(T, nb)
-    res.a2, res.a2_err = batch_mean(arrs["a2"][prod], nb)
-    N, N0 = b["particles"], st["intr"].shape[0]
-    tprod = (n - ne) * se
-    nu = math.sqrt(2 * res.T)
-    # per-particle collision frequencies, in units of nu at the measured T
-    coll_gg = arrs["coll_gg"][n - 1] - (arrs["coll_gg"][ne - 1] if ne else 0.0)
-    res.nu_coll_gas = float(2 * coll_gg / (N * tprod) / nu)
-    if spec.energy_loss:
-        zeta = zeta_star_series(arrs["eloss"], arrs["T"], se, N, su.d)
-        res.zeta_star, res.zeta_star_err = batch_mean(zeta[prod], nb)
-    if spec.intruders:
-        res.gamma, res.gamma_err = batch_ratio(arrs["T0"][prod], T, nb)
-        res.a2_intruder, res.a2_intruder_err = batch_mean(arrs["a2_0"][prod], nb)
-        coll_ig = arrs["coll_ig"][n - 1] - (arrs["coll_ig"][ne - 1] if ne else 0.0)
-        res.nu_coll_intruder = float(coll_ig / (N0 * tprod) / nu)
-    if spec.positions and arrs["msd"].shape[0] > ne:
-        d0 = d0_star(arrs["msd"][prod], T, su.M, su.d, se, su.blocks_per_segment,
-                     ob["msd_fit_from"], res.T_err)
-        if d0 is not None:
-            res.D0_star, res.D0_star_err, res.D_self = d0
-    return res

@@ -10,20 +10,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..gas_transport import contact_distance, mass_ratio
-from ..reference_state import reference_state
-from .kernels import spec_for
+from ...gas_transport import contact_distance, mass_ratio
+from ...reference_state import reference_state
+from ..rng import streams
+from ..scene import Scene
+from ..units import GMAX_SIGMAS, T_TARGET, solid_angle_factor
 from .layout import CARRY, COUNTS, PARAMS, gas_row, intruder_row
-from .rng import streams
-from .scene import Scene
-
-T_TARGET = 0.5  # nu = sqrt(2 T/m) = 1 at the target temperature
-GMAX_SIGMAS = 5.5  # initial majorant |g|_max in units of the per-component std of g
-
-
-def solid_angle_factor(d: int) -> float:
-    """B_d = int dsigma Theta(s.g) (s.g) = pi^((d-1)/2)/Gamma((d+1)/2): pi (d=3), 2 (d=2)."""
-    return math.pi ** ((d - 1) / 2) / math.gamma((d + 1) / 2)
+from .spec import spec_for
 
 
 def group_bounds(n: int, n_groups: int) -> np.ndarray:

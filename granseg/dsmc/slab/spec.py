@@ -1,24 +1,23 @@
-"""Specialized kernels of the slab geometry (templates/slab.py.j2).
+"""Which operators a slab scene calls for: the switches of its kernel template (slab.py.j2).
 
-Like the homogeneous kernels (granseg.dsmc.kernels, whose renderer, RNG and collision
-fragments and on-disk cache this shares), a slab scene renders a module that holds only
-the operators it names: no thermostat code without the thermostat, no gravity half steps
-without a field, no intruder loops without intruders, walls or a periodic z.
+A slab scene renders a module that holds only the operators it names: no thermostat code
+without the thermostat, no gravity half steps without a field, no intruder loops without
+intruders, walls or a periodic z, spatial Enskog collisions only when dense.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-from types import ModuleType
+from typing import Any, ClassVar
 
-from . import slab_layout
-from .kernels import _environment, _import
-
-_BY_SPEC: dict["SlabSpec", ModuleType] = {}
+from ..scene import Scene
+from .layout import template_names
 
 
 @dataclass(frozen=True)
 class SlabSpec:
     """The switches of the slab template; equal specs share one compiled kernel."""
+
+    template: ClassVar[str] = "slab.py.j2"
 
     d: int
     thermostat: bool
@@ -50,16 +49,19 @@ class SlabSpec:
     def key(self) -> str:
         return f"slab_d{self.d}_" + "_".join(self.operators)
 
-
-def render(spec: SlabSpec) -> str:
-    """The slab kernel module's source for this spec."""
-    return _environment().get_template("slab.py.j2").render(
-        key=spec.key, operators=spec.operators, **spec.__dict__,
-        **slab_layout.template_names(spec.d))
+    def layouts(self) -> dict[str, Any]:
+        """The slot layouts under the template's letters."""
+        return template_names(self.d)
 
 
-def load(spec: SlabSpec) -> ModuleType:
-    """Render, cache and import the slab kernel for spec (once per process)."""
-    if spec not in _BY_SPEC:
-        _BY_SPEC[spec] = _import(render(spec))
-    return _BY_SPEC[spec]
+def spec_for(scene: Scene) -> SlabSpec:
+    """Which operators the slab scene calls for."""
+    sy, ef, ob, b = scene.system(), scene["effects"], scene["observables"], scene["budget"]
+    return SlabSpec(
+        d=int(sy["d"]),
+        thermostat=bool(ef["thermostat"] and sy["alpha"] < 1.0),
+        intruders=bool(ob["gamma"] and b["intruders"] > 0),
+        gravity=bool(scene["field"]["g"] > 0),
+        walls=scene.geometry == "slab",
+        enskog=scene.dense,
+    )

@@ -12,7 +12,7 @@ spheres, 4 phi/pi for disks), the intruder-gas distance sigma12 = sigma (1 + ome
 
 Contact values: chi (7.2) and chi0 (7.3) of the cell's *time-averaged* density (an
 exponential moving average of the snapshots over CHI_WINDOW), from the generated closures
-the theory uses (granseg._generated.kernels_d{d}.closures). Time-averaged, not instantaneous:
+the theory uses (granseg.gas_transport.closures). Time-averaged, not instantaneous:
 the Enskog chi is a functional of the one-particle density, i.e. of an ensemble average,
 which the time average estimates; an instantaneous cell (~100 particles) fluctuates by ~10 %
 and, chi being convex in the density, would bias the rate upward.
@@ -30,24 +30,22 @@ from typing import Any
 
 import numpy as np
 
-from ..gas_transport import closures, contact_coupling, contact_distance, enskog_conductivity
-from .slab_layout import CELL, PARAMS
+from ...gas_transport import closures, contact_coupling, contact_distance, enskog_conductivity
+from ..units import full_solid_angle, reduced_diameter
+from .layout import CELL, PARAMS
+
 
 #: Time constant (1/nu) of the moving average of the cell densities that chi is read at.
 CHI_WINDOW = 5.0
+
+
 #: Cap of the cell solid fraction the closures are evaluated at (transients only: a cell
 #: this dense is far outside any scene's state).
 PHI_CAP = 0.6
+
+
 #: Allowed values of enskog.contact0 besides a number in [0, 1].
 CONTACT_CONSISTENT = "consistent"
-def reduced_diameter(d: int, phi: float) -> float:
-    """n sigma^d = phi / v_d(1/2) with v_d(r) = pi^(d/2) r^d / Gamma(d/2 + 1)."""
-    return phi * 2.0 ** d * math.gamma(d / 2 + 1) / math.pi ** (d / 2)
-
-
-def full_solid_angle(d: int) -> float:
-    """Omega_d = 2 pi^(d/2)/Gamma(d/2): 4 pi (d = 3), 2 pi (d = 2)."""
-    return 2.0 * math.pi ** (d / 2) / math.gamma(d / 2)
 
 
 def contact_values(d: int, phi: np.ndarray, omega: float) -> tuple[np.ndarray, np.ndarray]:

@@ -1,4 +1,6 @@
-"""The slab sections of a scene: [geometry], [walls], [field] (validated here).
+"""The slab sections of a scene: [geometry], [walls], [field] and the optional [enskog]
+(validated here).
+
 
     [geometry]  kind = "slab" (diffuse walls at z = 0 and z = L) or "periodic" (z periodic,
                 no walls: the homogeneous state resolved in cells); length L in mean free
@@ -11,7 +13,17 @@
     [walls]     T_bottom > T_top (units m = 1, T = 1/2 is the homogeneous code's target)
     [field]     g >= 0: gravitational acceleration along -z (both species)
 
-A scene with a [geometry] section of kind slab or periodic runs granseg.dsmc.slab_run.
+A scene with a [geometry] section of kind slab or periodic runs the slab wing (granseg.dsmc.slab).
+
+
+    [enskog]    contact0: where chi0 is read for an intruder-gas candidate, as a fraction of
+                sigma12 along the collision direction from the intruder's centre: a number
+                in [0, 1] (default 1/2, the midpoint of the centres) or "consistent" (the
+                fraction for which the tracer's equilibrium force matches the chemical
+                potential (7.4); d = 3), see granseg.dsmc.enskog_slab
+
+Spatial Enskog collisions themselves are asked for by effects.dense with system.phi > 0 in
+a slab scene; the section only tunes them, and a scene that does not name it does not get it.
 """
 from __future__ import annotations
 
@@ -24,7 +36,13 @@ DEFAULTS: dict[str, dict[str, Any]] = {
     "walls": {"T_bottom": 0.7, "T_top": 0.35},
     "field": {"g": 0.0},
 }
+
+#: The optional [enskog] section: it exists only when a scene names it.
+ENSKOG_DEFAULTS: dict[str, dict[str, Any]] = {"enskog": {"contact0": 0.5}}
+
 KINDS = ("slab", "periodic")
+
+
 #: Upper limit of the number of cells (each holds a few numbers per tally; typo guard).
 MAX_CELLS = 100_000
 
@@ -67,3 +85,18 @@ def validate(spec: Mapping[str, Mapping[str, Any]]) -> None:
            "DSMC)", ob["D0"])
     _check(b["particles"] >= 2 * g["cells"], "budget.particles",
            ">= 2 * geometry.cells (gas-gas pairs in every cell)", b["particles"])
+
+
+def validate_enskog(spec: Mapping[str, Mapping[str, Any]], dense: bool) -> None:
+    """Range checks of [enskog] (ValueError naming the key); dense: the point's Scene.dense."""
+    if "enskog" not in spec:
+        return
+    c0 = spec["enskog"]["contact0"]
+    ok = c0 == "consistent" or (isinstance(c0, (int, float)) and not isinstance(c0, bool)
+                                and 0.0 <= c0 <= 1.0)
+    if not ok:
+        raise ValueError(f"enskog.contact0 = {c0!r} is invalid; allowed: a number in [0, 1] "
+                         "or 'consistent'")
+    if "geometry" not in spec or not dense:
+        raise ValueError("enskog = {...} is invalid; allowed: only in a slab scene with "
+                         "effects.dense = true and system.phi > 0 (spatial Enskog collisions)")

@@ -1,4 +1,4 @@
-"""The run loop: equilibrate, produce, checkpoint; one Scene in, one Result out.
+"""The run loop: equilibrate, produce, checkpoint; one homogeneous Scene in, one Result out.
 
 Units (docs/DSMC.md): m = sigma = 1 and n sigma^(d-1) = 1; the thermostat's target gas
 temperature is T* = 1/2, so that nu = n sigma^(d-1) sqrt(2T/m) = 1 there and times
@@ -16,44 +16,28 @@ leaves every relative velocity, hence the collision process, unchanged.
 from __future__ import annotations
 
 import math
-import sys
 import time
 from pathlib import Path
-from typing import Any, Mapping
 
 import numpy as np
 
-from . import checkpoint
-from .kernels import KernelSpec, load, spec_for
+from .. import checkpoint
+from ..kernels import load
+from ..outputs import RunFiles, progress_bar, write_result
+from ..scene import Scene
+from ..threads import use_threads
+from ..units import GMAX_SIGMAS
+from .analysis import TS_SCALARS, Result, analyse, series_arrays, temperature_and_a2
 from .layout import CARRY, COUNTS
-from .threads import use_threads
-from .outputs import RunFiles, write_progress, write_result
-from .scene import Scene, load_scene
-from .setup import GMAX_SIGMAS, Setup, initial_state, positions, setup, totals
-from .statistics import TS_SCALARS, Result, series_arrays, statistics, temperature_and_a2
+from .setup import Setup, initial_state, positions, setup, totals
+from .timeseries import write_progress
+from .spec import KernelSpec, spec_for
 
 
-def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
-             out: "str | Path | None" = None, resume: bool = False, progress: bool = True,
-             max_blocks: int | None = None, threads: int | None = None) -> Result:
-    """Run a single-point Scene and return its Result.
-
-    A path, built-in name or dict is turned into a Scene first (the API's edge).
-    threads: threads for the candidate groups (default: numba's NUMBA_NUM_THREADS); the
-    result does not depend on it (each group has its own random stream).
-    out: directory for checkpoint.npz, timeseries.csv and result.json (written as the run
-    goes). resume: continue from out's checkpoint (bit-identical to an uninterrupted run).
-    max_blocks: stop after this many blocks in this call (time slicing; the Result then
-    has complete=False and the checkpoint allows resumption).
-    """
-    sc = scene if isinstance(scene, Scene) else load_scene(scene)
-    if sc.is_sweep:
-        raise ValueError(f"scene {sc.name!r} declares a sweep over {sorted(sc.sweep)}; "
-                         "run it with granseg.dsmc.run_campaign (or the CLI)")
-    if sc.geometry != "homogeneous":  # slab / periodic-z: granseg.dsmc.slab_run
-        from .slab_run import simulate_slab
-        return simulate_slab(sc, out=out, resume=resume, progress=progress,
-                             max_blocks=max_blocks)
+def run(sc: Scene, *, out: "str | Path | None" = None, resume: bool = False,
+        progress: bool = True, max_blocks: int | None = None,
+        threads: int | None = None) -> Result:
+    """Run a single-point homogeneous Scene (arguments: granseg.dsmc.simulate)."""
     su, spec = setup(sc), spec_for(sc)
     kern = load(spec)
     with use_threads(threads):
@@ -94,19 +78,12 @@ def _run(sc: Scene, su: Setup, spec: KernelSpec, kern, out, resume: bool, progre
     arrs = series_arrays(ts)
     if files:
         write_progress(files, st, arrs, scene_dict, su)
-    res = statistics(sc, su, spec, st, arrs, complete)
+    res = analyse(sc, su, spec, st, arrs, complete)
     res.kernel = kern.__name__
     res.wall_time = time.perf_counter() - wall0
     if files and complete:
         write_result(files, res)
     return res
-
-
-def progress_bar(sc: Scene, total: int, initial: int):
-    """The blocks' progress bar on stderr (tqdm; shown after 3 s) of one run."""
-    from tqdm import tqdm
-    return tqdm(total=total, initial=initial, desc=sc.name, unit="block", file=sys.stderr,
-                delay=3.0, leave=False)
 
 
 class Workspace:

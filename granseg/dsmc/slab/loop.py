@@ -1,0 +1,136 @@
+"""The slab run: the block loop, checkpoints (with extension of a finished run) and files.
+
+Units (docs/DSMC.md, "Slab"): m = sigma = 1, mean number density n_ref = 1, so the mean free
+path of the mean density is lambda_ref = 1/(sqrt(2) B_d); times in 1/nu at (n, T) = (1, 1/2).
+The cross-section A of the slab is fixed by n_ref: A = N/L, a cell's volume A dz.
+
+Each block: ``advance`` (sort, per cell: half kick, interleaved collisions, half kick; free
+flight with the walls), one snapshot ``sample`` of the per-cell sums. The cumulative
+tallies (energy crossing the planes, collisional energy loss, collisions per cell) and the
+snapshot sums are accumulated into ``budget.batches`` contiguous production batches; every
+error is the spread of the batch values (delete-one-batch jackknife for fitted numbers).
+"""
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .. import checkpoint
+from ..kernels import load
+from ..outputs import RunFiles, progress_bar, write_result
+from ..scene import Scene
+from . import enskog
+from .analysis import analyse
+from .layout import PARAMS, PROFILE, TALLY
+from .profile_csv import write_profiles
+from .result import SlabResult
+from .setup import SlabSetup, initial_state, setup, work_arrays
+from .spec import spec_for
+from .thermostat import remove_drift, reposition_intruders, update_thermostat
+
+
+def load_or_extend(path, scene: dict, su: SlabSetup) -> dict[str, np.ndarray]:
+    """The checkpoint's state for `scene`, or, when the checkpoint's scene differs only by a
+    shorter production (budget.duration and budget.batches in the same proportion, so the
+    batches are equally long), that state with empty batches appended: the production then
+    continues where it stopped, and the extended run is bit-identical to one run at the
+    longer budget from the start (the batch of a block, block * batches // n_prod, is the
+    same in both). Anything else: checkpoint.load's ValueError."""
+    old = checkpoint.scene_of(path)
+    new = json.loads(json.dumps(scene, sort_keys=True))
+
+    def rest(s: dict) -> dict:
+        return {**s, "budget": {k: v for k, v in s["budget"].items()
+                                if k not in ("duration", "batches")}}
+
+    if old == new or rest(old) != rest(new):
+        return checkpoint.load(path, scene)
+    nb0, nb = old["budget"]["batches"], new["budget"]["batches"]
+    n_prod0 = max(nb0, round(old["budget"]["duration"] / (su.steps_per_block
+                                                           * su.params[PARAMS["dt"]])))
+    if nb < nb0 or nb * n_prod0 != nb0 * su.n_prod:
+        raise ValueError(
+            f"budget.batches = {nb} cannot extend the checkpoint's {nb0} batches of "
+            f"{n_prod0} blocks; allowed: a run extended keeps the batch length "
+            f"(budget.duration = {old['budget']['duration']:g} * batches / {nb0})")
+    st = checkpoint.load(path, old)
+    for k in ("acc_prof", "acc_tally", "acc_n"):
+        a = st[k]
+        st[k] = np.concatenate([a, np.zeros((nb - nb0,) + a.shape[1:])])
+    return st
+
+
+def run(sc: Scene, *, out: "str | Path | None" = None, resume: bool = False,
+        progress: bool = True, max_blocks: int | None = None,
+        threads: int | None = None) -> SlabResult:
+    """Run a single-point slab scene (arguments: granseg.dsmc.simulate; the slab kernel is
+    serial, so threads is accepted and unused)."""
+    su = setup(sc)
+    spec = spec_for(sc)
+    kern = load(spec)
+    paths = None if out is None else RunFiles.for_scene(out, sc)
+    scene_dict = sc.to_dict()
+    if resume and paths and paths.checkpoint.exists():
+        st = load_or_extend(paths.checkpoint, scene_dict, su)
+    else:
+        st = initial_state(sc, su, spec)
+    work = work_arrays(su, st)
+    prof = np.zeros((su.ncell, len(PROFILE)))
+    p = su.params
+    se = su.steps_per_block * p[PARAMS["dt"]]
+    total = su.n_equil + su.n_prod
+    nb = sc["budget"]["batches"]
+    wall0 = time.perf_counter()
+    last = wall0
+    ran = 0
+    bar = progress_bar(sc, total, int(st["block"])) if progress else None
+    try:
+        while int(st["block"]) < total and (max_blocks is None or ran < max_blocks):
+            blk = int(st["block"])
+            before = st["tally"].copy()
+            step = kern.advance(su.steps_per_block, int(st["step"]), st["gas"], st["intr"],
+                                st["rng"], st["cells"], st["tally"], st["counts"], p, *work)
+            st["step"] = np.int64(step)
+            if not spec.walls and spec.thermostat:
+                remove_drift(st, su.d)
+            prof[:] = 0.0
+            kern.sample(st["gas"], st["intr"], su.ncell, su.L, prof)
+            if spec.enskog:
+                enskog.update(st, prof[:, PROFILE["n"]], su.vcell, se, sc)
+            inc = st["tally"] - before
+            if blk < su.n_equil:
+                if spec.intruders and blk == su.n_equil // 2:
+                    reposition_intruders(st, su, sc["budget"]["seed"], prof,
+                                          sc["geometry"]["intruder_start_lambda"])
+                if spec.thermostat:
+                    update_thermostat(sc, su, st, blk, inc[:su.ncell, TALLY["eloss"]],
+                                       prof[:, PROFILE["n"]], se)
+            else:
+                k = (blk - su.n_equil) * nb // su.n_prod
+                st["acc_prof"][k] += prof
+                st["acc_tally"][k] += inc
+                st["acc_n"][k] += (1.0, se)
+            st["block"] = np.int64(blk + 1)
+            ran += 1
+            if bar is not None:
+                bar.update(1)
+            now = time.perf_counter()
+            if paths and now - last > sc["budget"]["checkpoint_every"]:
+                checkpoint.save(paths.checkpoint, st, scene_dict)
+                last = now
+    finally:
+        if bar is not None:
+            bar.close()
+    complete = int(st["block"]) >= total
+    res = analyse(sc, su, spec, st, complete)
+    res.kernel = kern.__name__
+    res.wall_time = time.perf_counter() - wall0
+    if paths:
+        checkpoint.save(paths.checkpoint, st, scene_dict)
+        write_profiles(paths, res, su.ncell)
+        if complete:
+            write_result(paths, res)
+    return res

@@ -1,0 +1,77 @@
+"""The slab run's result: Lambda with its errors and status, the bulk's state, the fluxes."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..results import json_summary
+
+
+@dataclass
+class SlabResult:
+    """Statistics of one slab run (one standard error) and its profiles."""
+
+    scene: dict[str, Any]
+    seed: int
+    operators: list[str]
+    complete: bool
+    kernel: str = ""
+    Lambda: float = math.nan
+    Lambda_err: float = math.nan
+    Lambda_status: str = "not measured"
+    curvature: float = math.nan
+    curvature_err: float = math.nan
+    Lambda_first: float = math.nan  # Lambda of the first and last thirds of the production
+    Lambda_first_err: float = math.nan
+    Lambda_last: float = math.nan
+    Lambda_last_err: float = math.nan
+    #: Lambda of each production batch alone (its relaxation trace: a start that is not yet
+    #: forgotten shows as a drift; the batches are budget.batches equal parts of the run)
+    Lambda_trace: list[float] = field(default_factory=list)
+    Lambda_theory: dict[str, float] = field(default_factory=dict)
+    #: Lambda's error (statistics.correlated_mean_error over the batches): the correlation
+    #: time used (1/nu: the larger of the data's and the profile's slowest mode,
+    #: intruder_mode_time), that mode time, the effective independent blocks of the
+    #: production, and '' or why the error is not reliable (< 8 blocks)
+    Lambda_tau: float = math.nan
+    Lambda_tau_mode: float = math.nan
+    Lambda_blocks: float = math.nan
+    Lambda_error_flag: str = ""
+    phi_bulk: float = 0.0  # solid fraction at the bulk's mean density (theory evaluated there)
+    T: float = math.nan  # density-weighted mean over the bulk (periodic: the whole box)
+    T_err: float = math.nan
+    gamma: float = math.nan
+    gamma_err: float = math.nan
+    gamma_theory: float = math.nan
+    gstar: float = math.nan
+    gstar_err: float = math.nan
+    dlnT: float = math.nan  # ln T(bottom of bulk) - ln T(top of bulk)
+    lambda_grad_max: float = math.nan  # max over the bulk of lambda |d ln T/dz|
+    bulk: tuple[float, float] = (math.nan, math.nan)  # z range in lambda_ref
+    q_wall_bottom: float = math.nan
+    q_wall_top: float = math.nan
+    q_planes: float = math.nan
+    q_planes_err: float = math.nan
+    q_snapshot: float = math.nan
+    q_snapshot_err: float = math.nan
+    kappa: float = math.nan  # elastic: -q/(sqrt(T) dT/dz) fitted in the bulk
+    kappa_err: float = math.nan
+    # elastic, spatial Enskog collisions (d = 3): kappa over the Enskog value at the local
+    # phi(z) (granseg.dsmc.slab.enskog.conductivity_ratio)
+    kappa_enskog_ratio: float = math.nan
+    kappa_enskog_ratio_err: float = math.nan
+    nu_coll_gas: float = math.nan  # collisions per particle, units of the local nu
+    nu_coll_intruder: float = math.nan
+    collisions: int = 0
+    acceptance: float = math.nan
+    exceedances: int = 0
+    steps: int = 0
+    wall_time: float = 0.0
+    profiles: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
+
+    def summary(self) -> dict[str, Any]:
+        """Everything but the profiles, JSON-ready."""
+        return json_summary(self, "profiles")
