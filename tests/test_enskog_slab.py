@@ -127,7 +127,7 @@ def box_mode_d0(scene, amplitude=0.8, cycles=12, cycle_time=8.0, fit_from=1.0, s
     kern = load(spec)
     st = initial_state(sc, su, spec)
     work, p, d = work_arrays(su, st), su.params, su.d
-    prof = np.zeros((su.ncell, len(PROFILE)))
+    prof = np.zeros((su.ncell, PROFILE.width))
     se = su.steps_per_block * sc["budget"]["dt"]
 
     def block():
@@ -137,7 +137,7 @@ def box_mode_d0(scene, amplitude=0.8, cycles=12, cycle_time=8.0, fit_from=1.0, s
         remove_drift(st, d)
         prof[:] = 0.0
         kern.sample(st["gas"], st["intr"], su.ncell, su.L, prof)
-        enskog.update(st, prof[:, PROFILE["n"]], su.vcell, se, sc)
+        enskog.update(st, prof[:, PROFILE.n], su.vcell, se, sc)
         return float(np.mean(st["gas"][:, :d] ** 2))  # T (m = 1)
 
     for _ in range(su.n_equil):

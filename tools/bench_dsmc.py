@@ -267,7 +267,7 @@ def slab_rate(n: int, seconds: float, raw: dict | None = None) -> float:
     args = lambda: (st["gas"], st["intr"], st["rng"], st["cells"], st["tally"],  # noqa: E731
                     st["counts"], su.params, *work)
     step = k.advance(200, 0, *args())
-    coll = lambda: float(st["tally"][:, [TALLY["coll_gg"], TALLY["coll_ig"]]].sum())  # noqa: E731
+    coll = lambda: float(st["tally"][:, [TALLY.coll_gg, TALLY.coll_ig]].sum())  # noqa: E731
     c0 = coll()
     t0 = time.process_time()
     while time.process_time() - t0 < seconds:

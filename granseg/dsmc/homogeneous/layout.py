@@ -56,4 +56,4 @@ COUNTS = scalars("cand_gg", "coll_gg", "cand_ig", "coll_ig", "exceed_gg", "excee
 def template_context(d: int, tagged: bool = False) -> dict[str, Layout]:
     """The layouts under the names the kernel template uses."""
     return {"G": gas_row(d, tagged), "I": intruder_row(d), "P": PARAMS, "C": CARRY,
-            "K": COUNTS}
+            "N": COUNTS}

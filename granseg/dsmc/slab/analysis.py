@@ -36,10 +36,10 @@ def analyse(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> Sla
     res = SlabResult(scene=sc.to_dict(), seed=b["seed"], operators=spec.operators,
                      complete=complete, steps=int(st["step"]))
     c = st["counts"]
-    coll = st["tally"][:-1, TALLY["coll_gg"]].sum() + st["tally"][:-1, TALLY["coll_ig"]].sum()
+    coll = st["tally"][:-1, TALLY.coll_gg].sum() + st["tally"][:-1, TALLY.coll_ig].sum()
     res.collisions = int(coll)
-    res.acceptance = float(coll / max(1, c[COUNTS["cand_gg"]] + c[COUNTS["cand_ig"]]))
-    res.exceedances = int(c[COUNTS["exceed_gg"]] + c[COUNTS["exceed_ig"]])
+    res.acceptance = float(coll / max(1, c[COUNTS.cand_gg] + c[COUNTS.cand_ig]))
+    res.exceedances = int(c[COUNTS.exceed_gg] + c[COUNTS.exceed_ig])
     res.gamma_theory = su.gamma_ref if spec.thermostat else 1.0
     acc_n = st["acc_n"]
     used = acc_n[:, 0] > 0

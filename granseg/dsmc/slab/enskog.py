@@ -105,12 +105,12 @@ def configure(p: np.ndarray, scene: Any, vcell: float) -> None:
     sig = reduced_diameter(d, phi)
     Od = full_solid_angle(d)
     dt = scene["budget"]["dt"]
-    p[PARAMS["cgg"]] = 0.5 * Od * dt / vcell
-    p[PARAMS["cig"]] = Od * contact_distance(om) ** (d - 1) * dt / vcell
-    p[PARAMS["sigma"]] = sig
-    p[PARAMS["sigma12"]] = contact_distance(om) * sig
+    p[PARAMS.cgg] = 0.5 * Od * dt / vcell
+    p[PARAMS.cig] = Od * contact_distance(om) ** (d - 1) * dt / vcell
+    p[PARAMS.sigma] = sig
+    p[PARAMS.sigma12] = contact_distance(om) * sig
     c0 = scene.spec.get("enskog", {}).get("contact0", 0.5)
-    p[PARAMS["contact0"]] = contact0_consistent(d, phi, om) if c0 == CONTACT_CONSISTENT \
+    p[PARAMS.contact0] = contact0_consistent(d, phi, om) if c0 == CONTACT_CONSISTENT \
         else float(c0)
 
 
@@ -123,8 +123,8 @@ def start(st: dict[str, np.ndarray], n_rel: np.ndarray, scene: Any) -> None:
 def _tabulate(st: dict[str, np.ndarray], scene: Any) -> None:
     sy = scene.system()
     chi, chi0 = contact_values(int(sy["d"]), sy["phi"] * st["enskog_n"], sy["omega"])
-    st["cells"][:, CELL["chi"]] = chi
-    st["cells"][:, CELL["chi0"]] = chi0
+    st["cells"][:, CELL.chi] = chi
+    st["cells"][:, CELL.chi0] = chi0
 
 
 def update(st: dict[str, np.ndarray], n_snapshot: np.ndarray, vcell: float, tblock: float,

@@ -50,7 +50,7 @@ def load_or_extend(path, scene: dict, su: SlabSetup) -> dict[str, np.ndarray]:
         return checkpoint.load(path, scene)
     nb0, nb = old["budget"]["batches"], new["budget"]["batches"]
     n_prod0 = max(nb0, round(old["budget"]["duration"] / (su.steps_per_block
-                                                           * su.params[PARAMS["dt"]])))
+                                                           * su.params[PARAMS.dt])))
     if nb < nb0 or nb * n_prod0 != nb0 * su.n_prod:
         raise ValueError(
             f"budget.batches = {nb} cannot extend the checkpoint's {nb0} batches of "
@@ -78,9 +78,9 @@ def run(sc: Scene, *, out: "str | Path | None" = None, resume: bool = False,
     else:
         st = initial_state(sc, su, spec)
     work = work_arrays(su, st)
-    prof = np.zeros((su.ncell, len(PROFILE)))
+    prof = np.zeros((su.ncell, PROFILE.width))
     p = su.params
-    se = su.steps_per_block * p[PARAMS["dt"]]
+    se = su.steps_per_block * p[PARAMS.dt]
     total = su.n_equil + su.n_prod
     nb = sc["budget"]["batches"]
     wall0 = time.perf_counter()
@@ -99,15 +99,15 @@ def run(sc: Scene, *, out: "str | Path | None" = None, resume: bool = False,
             prof[:] = 0.0
             kern.sample(st["gas"], st["intr"], su.ncell, su.L, prof)
             if spec.enskog:
-                enskog.update(st, prof[:, PROFILE["n"]], su.vcell, se, sc)
+                enskog.update(st, prof[:, PROFILE.n], su.vcell, se, sc)
             inc = st["tally"] - before
             if blk < su.n_equil:
                 if spec.intruders and blk == su.n_equil // 2:
                     reposition_intruders(st, su, sc["budget"]["seed"], prof,
                                           sc["geometry"]["intruder_start_lambda"])
                 if spec.thermostat:
-                    update_thermostat(sc, su, st, blk, inc[:su.ncell, TALLY["eloss"]],
-                                       prof[:, PROFILE["n"]], se)
+                    update_thermostat(sc, su, st, blk, inc[:su.ncell, TALLY.eloss],
+                                       prof[:, PROFILE.n], se)
             else:
                 k = (blk - su.n_equil) * nb // su.n_prod
                 st["acc_prof"][k] += prof

@@ -25,22 +25,22 @@ def cell_profiles(su: SlabSetup, prof: np.ndarray, tal: np.ndarray, nsamp: float
     per volume; nu_gg, nu_ig collisions per gas particle / intruder per unit time."""
     F, d, M = PROFILE, su.d, su.M
     V = su.area * su.dz
-    N = prof[:, F["n"]]
-    N0 = prof[:, F["n0"]]
+    N = prof[:, F.n]
+    N0 = prof[:, F.n0]
     with np.errstate(invalid="ignore", divide="ignore"):
-        T = (prof[:, F["v2"]] - prof[:, F["vz"]] ** 2 / N) / (d * N)
-        T0 = M * (prof[:, F["v02"]] - prof[:, F["v0z"]] ** 2 / N0) / (d * N0)
+        T = (prof[:, F.v2] - prof[:, F.vz] ** 2 / N) / (d * N)
+        T0 = M * (prof[:, F.v02] - prof[:, F.v0z] ** 2 / N0) / (d * N0)
         out = {
             "n": N / nsamp / V, "n0": N0 / nsamp / V, "T": T, "T0": T0, "gamma": T0 / T,
-            "p": N / nsamp / V * T, "pzz": prof[:, F["vz2"]] / nsamp / V,
-            "q_snapshot": 0.5 * prof[:, F["v2vz"]] / nsamp / V,
-            "a2": d / (d + 2) * (prof[:, F["v4"]] / N) / (prof[:, F["v2"]] / N) ** 2 - 1.0,
-            "q_planes": tal[:, TALLY["eflux"]] / (su.area * tprod),
+            "p": N / nsamp / V * T, "pzz": prof[:, F.vz2] / nsamp / V,
+            "q_snapshot": 0.5 * prof[:, F.v2vz] / nsamp / V,
+            "a2": d / (d + 2) * (prof[:, F.v4] / N) / (prof[:, F.v2] / N) ** 2 - 1.0,
+            "q_planes": tal[:, TALLY.eflux] / (su.area * tprod),
             # z-momentum moved across each plane by (spatial Enskog) collisions
-            "pzz_coll": tal[:, TALLY["pzz_coll"]] / (su.area * tprod),
-            "loss": tal[:-1, TALLY["eloss"]] / (V * tprod),
-            "nu_gg": 2.0 * tal[:-1, TALLY["coll_gg"]] / (N / nsamp) / tprod,
-            "nu_ig": tal[:-1, TALLY["coll_ig"]] / (N0 / nsamp) / tprod,
+            "pzz_coll": tal[:, TALLY.pzz_coll] / (su.area * tprod),
+            "loss": tal[:-1, TALLY.eloss] / (V * tprod),
+            "nu_gg": 2.0 * tal[:-1, TALLY.coll_gg] / (N / nsamp) / tprod,
+            "nu_ig": tal[:-1, TALLY.coll_ig] / (N0 / nsamp) / tprod,
         }
     return out
 

@@ -59,18 +59,18 @@ def setup(scene: Scene) -> SlabSetup:
     vcell = area * dz
     dt = b["dt"]
     sigma12 = contact_distance(om)
-    p = np.zeros(len(PARAMS))
-    p[PARAMS["dt"]] = dt
-    p[PARAMS["L"]] = L
-    p[PARAMS["cgg"]] = 0.5 * Bd * dt / vcell
-    p[PARAMS["cig"]] = Bd * sigma12 ** (d - 1) * dt / vcell
-    p[PARAMS["alpha"]] = sy["alpha"]
-    p[PARAMS["alpha0"]] = sy["alpha0"]
-    p[PARAMS["mu"]] = mass_ratio(M)
-    p[PARAMS["M"]] = M
-    p[PARAMS["T_bottom"]] = w["T_bottom"]
-    p[PARAMS["T_top"]] = w["T_top"]
-    p[PARAMS["g"]] = scene["field"]["g"]
+    p = np.zeros(PARAMS.width)
+    p[PARAMS.dt] = dt
+    p[PARAMS.L] = L
+    p[PARAMS.cgg] = 0.5 * Bd * dt / vcell
+    p[PARAMS.cig] = Bd * sigma12 ** (d - 1) * dt / vcell
+    p[PARAMS.alpha] = sy["alpha"]
+    p[PARAMS.alpha0] = sy["alpha0"]
+    p[PARAMS.mu] = mass_ratio(M)
+    p[PARAMS.M] = M
+    p[PARAMS.T_bottom] = w["T_bottom"]
+    p[PARAMS.T_top] = w["T_top"]
+    p[PARAMS.g] = scene["field"]["g"]
     if dense:
         enskog.configure(p, scene, vcell)
     spb = max(1, round(b["sample_every"] / dt))
@@ -117,20 +117,20 @@ def initial_state(scene: Scene, su: SlabSetup, spec: SlabSpec) -> dict[str, np.n
 
     gas = place(N, 1.0, 1.0)
     intr = place(N0, su.M, su.gamma_ref)
-    cells = np.zeros((su.ncell, len(CELL)))
-    cells[:, CELL["gmax"]] = GMAX_SIGMAS * np.sqrt(2.0 * Tc)
-    cells[:, CELL["gmax0"]] = GMAX_SIGMAS * np.sqrt(Tc * (1.0 + su.gamma_ref / su.M))
+    cells = np.zeros((su.ncell, CELL.width))
+    cells[:, CELL.gmax] = GMAX_SIGMAS * np.sqrt(2.0 * Tc)
+    cells[:, CELL.gmax0] = GMAX_SIGMAS * np.sqrt(Tc * (1.0 + su.gamma_ref / su.M))
     if spec.thermostat:  # start from (n5) at the initial profile; see _update_thermostat
-        cells[:, CELL["xi2"]] = _xi2_n5(su, nc, Tc)
+        cells[:, CELL.xi2] = _xi2_n5(su, nc, Tc)
     nb = b["batches"]
     st = {
         "gas": gas, "intr": intr, "rng": rng_state(b["seed"]), "cells": cells,
-        "tally": np.zeros((su.ncell + 1, len(TALLY))),
-        "counts": np.zeros(len(COUNTS), np.int64),
+        "tally": np.zeros((su.ncell + 1, TALLY.width)),
+        "counts": np.zeros(COUNTS.width, np.int64),
         "step": np.int64(0), "block": np.int64(0),
         # production accumulators per batch: snapshot sums, tally increments, samples, time
-        "acc_prof": np.zeros((nb, su.ncell, len(PROFILE))),
-        "acc_tally": np.zeros((nb, su.ncell + 1, len(TALLY))),
+        "acc_prof": np.zeros((nb, su.ncell, PROFILE.width)),
+        "acc_tally": np.zeros((nb, su.ncell + 1, TALLY.width)),
         "acc_n": np.zeros((nb, 2)),  # [samples, time]
         # the thermostat's measuring window: energy loss, density samples, samples, time
         "win_loss": np.zeros(su.ncell), "win_n": np.zeros(su.ncell), "win": np.zeros(2),

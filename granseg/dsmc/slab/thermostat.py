@@ -31,7 +31,7 @@ def update_thermostat(scene: Scene, su: SlabSetup, st, blk: int, loss: np.ndarra
     st["win"] += (1.0, tblock)
     nbar = st["win_n"] / st["win"][0]
     ok = nbar > 0.5
-    xi2 = st["cells"][:, CELL["xi2"]]
+    xi2 = st["cells"][:, CELL.xi2]
     xi2[ok] = 2.0 * st["win_loss"][ok] / st["win"][1] / (su.d * nbar[ok])
 
 
@@ -59,7 +59,7 @@ def reposition_intruders(st, su: SlabSetup, seed: int, prof: np.ndarray,
     gen = np.random.default_rng([seed, 1])
     F = PROFILE
     with np.errstate(invalid="ignore", divide="ignore"):
-        Tc = (prof[:, F["v2"]] - prof[:, F["vz"]] ** 2 / prof[:, F["n"]]) / (d * prof[:, F["n"]])
+        Tc = (prof[:, F.v2] - prof[:, F.vz] ** 2 / prof[:, F.n]) / (d * prof[:, F.n])
     Tc = np.where(np.isfinite(Tc) & (Tc > 0), Tc, np.nanmean(Tc[Tc > 0]))
     cell = np.minimum((st["gas"][:, d] / su.dz).astype(np.int64), su.ncell - 1)
     w = Tc[cell] ** (-lam0)
