@@ -43,3 +43,52 @@ def test_add_parser_registers_simulate():
     args = parser.parse_args(["simulate", "fign2", "--set", "a.b=1", "--resume",
                               "--scheduler", "tcp://127.0.0.1:8786"])
     assert args.func is cli.run and args.resume and args.scheduler.startswith("tcp://")
+
+
+#: A tiny dense walled slab (seconds): 1500 gas particles in 20 cells, 8 batches.
+SLAB_TOML = """name = "tiny_slab"
+[system]
+d = 3
+M = 2.0
+omega = 2.0
+phi = 0.1
+alpha = 0.9
+[geometry]
+kind = "slab"
+length = 10.0
+cells = 20
+bulk_margin = 1.0
+intruder_margin = 1.0
+[budget]
+particles = 1500
+intruders = 300
+dt = 0.01
+sample_every = 0.2
+equilibration = 1.0
+duration = 2.0
+batches = 8
+seed = 7
+"""
+
+
+def test_slab_scene_text_and_json(tmp_path, capsys):
+    """A slab through the CLI: the text line is the SlabResult's headline (Lambda with its
+    status, gamma, phi_bulk, the theory at COMPARE_ORDERS), --json the keys of its summary()
+    and of result.json; --set reaches the optional [enskog] section too."""
+    from granseg.dsmc import SlabResult
+    from granseg.parameters import COMPARE_ORDERS
+
+    scene = tmp_path / "slab.toml"
+    scene.write_text(SLAB_TOML)
+    common = [str(scene), "--set", "enskog.contact0=0.5", "--out", str(tmp_path / "o")]
+    assert cli.main(["simulate", *common]) == 0
+    text = capsys.readouterr().out.strip()
+    assert text.startswith("tiny_slab: Lambda = ") and "gamma = " in text and "phi_bulk = " in text
+    assert all(f"[{k}]" in text for k in COMPARE_ORDERS)
+    assert cli.main(["simulate", *common, "--resume", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    stored = json.loads((tmp_path / "o" / "tiny_slab" / "result.json").read_text())
+    assert set(out) == set(stored) == set(SlabResult.from_json(stored).summary())
+    assert out["scene"]["enskog"]["contact0"] == 0.5 and out["Lambda_status"]
+    assert list(out["Lambda_theory"]) == [str(k) for k in COMPARE_ORDERS]
+    assert text == SlabResult.from_json(out).headline()  # resumed: the same run, the same line

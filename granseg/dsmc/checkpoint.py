@@ -4,7 +4,7 @@ Contents (homogeneous runs: format 5; slots named in granseg.dsmc.layout): the p
 rows ``gas`` and ``intr``, the gas group boundaries ``gb``, the xoshiro256** states ``rng``
 (one per candidate group, then one per regrouping chunk), the per-group NTC remainders and
 majorants ``carry``, the counters ``counts``, the step and block indices, every recorded
-sample ``ts_*``, and the scene as JSON (the slab's state: granseg.dsmc.slab_run). Since
+sample ``ts_*``, and the scene as JSON (the slab's state: granseg.dsmc.slab.setup.initial_state). Since
 the kernels draw all their randomness from ``rng``, resuming from a checkpoint continues
 the very same trajectory: a resumed run is bit-identical to an uninterrupted one.
 Writes are atomic (temporary file + os.replace), so an interrupted write leaves the
@@ -34,6 +34,12 @@ def save(path: Path, arrays: dict[str, np.ndarray], scene: dict[str, Any],
         np.savez(fh, _format=np.int64(fmt),
                  _scene=np.array(json.dumps(scene, sort_keys=True)), **arrays)
     os.replace(tmp, path)
+
+
+def format_and_scene(path: Path) -> tuple[int, dict[str, Any]]:
+    """(format, scene) of a checkpoint, whatever its format."""
+    with np.load(Path(path), allow_pickle=False) as z:
+        return int(z["_format"]), json.loads(str(z["_scene"]))
 
 
 def scene_of(path: Path, fmt: int = FORMAT) -> dict[str, Any]:

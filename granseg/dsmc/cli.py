@@ -1,18 +1,22 @@
-"""The ``granseg simulate`` subcommand: run a scene (or sweep) and report gamma, D0*.
+"""The ``granseg simulate`` subcommand: run a scene (or sweep) and print its headline.
 
     granseg simulate SCENE.toml|NAME [--set key=value ...] [--json] [--out DIR]
                      [--resume] [--threads N] [--scheduler tcp://...] [--workers N]
 
-Prints gamma and D0* with their standard errors (a table for a sweep), writes
-result.json, timeseries.csv and checkpoint.npz per point under --out (default
-./granseg-runs). Bad input, and OS errors (an --out that is a file, an unreachable
---scheduler, out of memory): one line on stderr, exit code 2.
+Two geometries: a homogeneous box (the default; prints gamma, D0*, T, zeta*, a2 with
+their standard errors) and, for a scene with a [geometry] section, a slab between walls at
+different temperatures or a periodic box resolved along z (prints Lambda with its error
+and status, gamma, the bulk's phi and the theory's Lambda at the compared Sonine orders).
+One line per point of a sweep; --json prints the results' summaries (the keys of
+result.json). Writes result.json, checkpoint.npz and timeseries.csv (homogeneous) or
+profiles.csv (slab) per point under --out (default ./granseg-runs). Bad input, and OS
+errors (an --out that is a file, an unreachable --scheduler, out of memory): one line on
+stderr, exit code 2.
 """
 from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from pathlib import Path
 from typing import Any, Sequence
@@ -23,13 +27,16 @@ from .scene import parse_value
 def add_parser(subparsers: "argparse._SubParsersAction") -> argparse.ArgumentParser:
     """Register the ``simulate`` subcommand; its handler is :func:`run`."""
     p = subparsers.add_parser(
-        "simulate", help="DSMC of the homogeneous Enskog-Lorentz equation for a scene",
+        "simulate", help="DSMC of the Enskog-Lorentz equation for a scene (homogeneous box, "
+                         "walled slab or periodic box)",
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("scene", help="scene TOML file or built-in scene name (fign2, mu2, mu15)")
+    p.add_argument("scene", help="scene TOML file (a [geometry] section makes it a slab or "
+                                 "periodic box) or built-in scene name (fign2, mu2, mu15)")
     p.add_argument("--set", dest="overrides", action="append", default=[],
                    metavar="KEY=VALUE",
-                   help="override a scene key, e.g. --set system.alpha=0.8 --set "
-                        "budget.duration=10 (TOML syntax for values; lists allowed in sweep.*)")
+                   help="override a scene key of any section, e.g. --set system.alpha=0.8 "
+                        "--set budget.duration=10 --set geometry.cells=100 --set "
+                        "enskog.contact0=0.5 (TOML syntax for values; lists allowed in sweep.*)")
     p.add_argument("--json", action="store_true", help="print the results as JSON on stdout")
     p.add_argument("--out", default="granseg-runs", help="output directory (default ./granseg-runs)")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoints in --out")
@@ -54,14 +61,6 @@ def _overrides(items: Sequence[str]) -> dict[str, Any]:
         key, value = item.split("=", 1)
         out[key.strip()] = parse_value(value.strip())
     return out
-
-
-def _fmt(x: float | None, e: float | None) -> str:
-    if x is None or (isinstance(x, float) and math.isnan(x)):
-        return "-"
-    if e is None or (isinstance(e, float) and math.isnan(e)):
-        return f"{x:.5g}"
-    return f"{x:.5g} ± {e:.2g}"
 
 
 def _one_line(exc: BaseException) -> str:
@@ -97,16 +96,13 @@ def run(args: argparse.Namespace) -> int:
     except (ValueError, OSError, MemoryError) as exc:
         print(f"granseg simulate: error: {_one_line(exc)}", file=sys.stderr)
         return 2
-    summaries = [r.summary() for r in results]
     if args.json:
+        summaries = [r.summary() for r in results]
         json.dump(summaries if len(summaries) > 1 else summaries[0], sys.stdout, indent=2)
         print()
         return 0
-    for r in summaries:
-        print(f"{r['scene']['name']}: gamma = {_fmt(r['gamma'], r['gamma_err'])}   "
-              f"D0* = {_fmt(r['D0_star'], r['D0_star_err'])}   "
-              f"T = {_fmt(r['T'], r['T_err'])}   zeta* = {_fmt(r['zeta_star'], r['zeta_star_err'])}"
-              f"   a2 = {_fmt(r['a2'], r['a2_err'])}")
+    for r in results:
+        print(r.headline())
     print(f"results under {args.out}/", file=sys.stderr)
     return 0
 

@@ -1,16 +1,18 @@
-"""simulate(): one Scene in, its geometry's result out; the geometries are the wings.
+"""simulate(): one Scene in, its geometry's result out; reanalyse(): a stored run again.
 
 Each geometry is one module with ``run(scene, *, out, resume, progress, max_blocks,
-threads)``: "homogeneous" (granseg.dsmc.homogeneous.run), "slab" and "periodic"
+threads)`` and ``reanalyse(scene, state, *, last_batches)``: "homogeneous" (granseg.dsmc.homogeneous.run), "slab" and "periodic"
 (granseg.dsmc.slab.loop). A new geometry is a new wing plus its key in GEOMETRIES; the
 wings import the core, never this module, so there is no import circle.
 """
 from __future__ import annotations
 
 import importlib
+import json
 from pathlib import Path
 from typing import Any, Mapping, Union
 
+from . import checkpoint
 from .homogeneous.analysis import Result
 from .scene import Scene, load_scene
 from .slab.result import SlabResult
@@ -44,3 +46,33 @@ def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
     wing = importlib.import_module(GEOMETRIES[sc.geometry])
     return wing.run(sc, out=out, resume=resume, progress=progress, max_blocks=max_blocks,
                     threads=threads)
+
+
+#: The geometry of a checkpoint's format (granseg.dsmc.checkpoint).
+_FORMATS = {checkpoint.FORMAT_HOMOGENEOUS: "homogeneous", checkpoint.FORMAT: "slab"}
+
+
+def reanalyse(run_dir: "str | Path", *, last_batches: int | None = None) -> AnyResult:
+    """The result of a stored run recomputed from its checkpoint by the current estimators.
+
+    run_dir: the run's directory (``<out>/<scene label>``, holding checkpoint.npz and, for
+    a finished run, result.json). last_batches: analyse only the last that many production
+    batches holding data (a slab's batches are stored; None: all of them). kernel and
+    wall_time come from result.json when there is one (the checkpoint does not keep them).
+    """
+    root = Path(run_dir)
+    path = root / "checkpoint.npz"
+    if not path.exists():
+        raise ValueError(f"run_dir {str(root)!r} holds no checkpoint.npz")
+    fmt, scene_dict = checkpoint.format_and_scene(path)
+    if fmt not in _FORMATS:
+        raise ValueError(f"{path}: checkpoint format {fmt}; allowed: {sorted(_FORMATS)}")
+    sc = load_scene(scene_dict)
+    st = checkpoint.load(path, scene_dict, fmt)
+    wing = importlib.import_module(GEOMETRIES[sc.geometry])
+    res = wing.reanalyse(sc, st, last_batches=last_batches)
+    stored = root / "result.json"
+    if stored.exists():
+        old = json.loads(stored.read_text())
+        res.kernel, res.wall_time = old.get("kernel", ""), old.get("wall_time", 0.0)
+    return res

@@ -8,7 +8,9 @@ A scene is a TOML file (or an equivalent dict) with the sections
     [budget]       particles, intruders, dt and durations in units of 1/nu, seed, ...
     [sweep]        optional: lists of values for keys of [system] (cartesian product)
 
-plus the top-level ``name`` and ``description``. Unknown keys and out-of-range values raise
+and, for the slab wing (a walled slab or a periodic box resolved along z), [geometry],
+[walls], [field] and the optional [enskog] (granseg.dsmc.slab.sections); a scene without
+[geometry] is the homogeneous box. Plus the top-level ``name`` and ``description``. Unknown keys and out-of-range values raise
 ValueError naming the key and the allowed range. Every number must be finite (TOML accepts
 ``inf`` and ``nan``; a scene does not), and sizes have upper limits (:data:`LIMITS`) so that a
 typo cannot ask for 1e11 particles or 1e5 hours of run time. Times are in units of 1/nu with
@@ -336,8 +338,9 @@ def _set_dotted(raw: dict[str, Any], key: str, value: Any) -> None:
     if section == "sweep":
         if sub not in SWEEPABLE:
             raise ValueError(f"unknown key 'sweep.{sub}'; sweepable: {sorted(SWEEPABLE)}")
-    elif section not in (all_ := {**DEFAULTS, **SLAB_DEFAULTS}) or sub not in all_[section]:
-        raise ValueError(f"unknown key '{section}.{sub}'")
+    elif section not in (all_ := {**DEFAULTS, **SLAB_DEFAULTS, **OPTIONAL_DEFAULTS}) \
+            or sub not in all_[section]:
+        raise ValueError(f"unknown key '{section}.{sub}'; sections: {sorted(all_)}")
     raw.setdefault(section, {})
     raw[section][sub] = value
     if section == "system" and sub in raw.get("sweep", {}):

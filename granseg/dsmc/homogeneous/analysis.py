@@ -3,11 +3,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import ClassVar
 
 import numpy as np
 
-from ..results import json_summary
+from ..results import RunResult, value_and_error
 from ..scene import Scene
 from ..statistics import batch_mean, batch_ratio, msd_slopes, production_batches
 from .layout import COUNTS
@@ -20,14 +20,11 @@ TS_SCALARS = ("t", "T", "T0", "a2", "a2_0", "eloss", "coll_gg", "coll_ig", "gmax
 
 
 @dataclass
-class Result:
-    """Statistics of one run (errors: one standard error) plus its time series."""
+class Result(RunResult):
+    """Statistics of one homogeneous run (errors: one standard error) plus its time series."""
 
-    scene: dict[str, Any]
-    seed: int
-    operators: list[str]
-    complete: bool
-    kernel: str = ""  # granseg_dsmc_kernel_<hash of the rendered source>
+    BULKY: ClassVar[str] = "timeseries"
+
     T: float = math.nan
     T_err: float = math.nan
     gamma: float = math.nan
@@ -45,16 +42,14 @@ class Result:
     nu_coll_gas: float = math.nan
     nu_coll_intruder: float = math.nan
     recollision_fraction: float = math.nan  # only with observables.recollisions
-    collisions: int = 0
-    acceptance: float = math.nan
-    exceedances: int = 0
-    steps: int = 0
-    wall_time: float = 0.0
     timeseries: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
 
-    def summary(self) -> dict[str, Any]:
-        """Everything but the time series, JSON-ready."""
-        return json_summary(self, "timeseries")
+    def headline(self) -> str:
+        """gamma, D0*, T, zeta*, a2 with their errors."""
+        f = value_and_error
+        return (f"{self.name}: gamma = {f(self.gamma, self.gamma_err)}   "
+                f"D0* = {f(self.D0_star, self.D0_star_err)}   T = {f(self.T, self.T_err)}   "
+                f"zeta* = {f(self.zeta_star, self.zeta_star_err)}   a2 = {f(self.a2, self.a2_err)}")
 
 
 def temperature_and_a2(m2: float, m4: float, m: float, d: int) -> tuple[float, float]:

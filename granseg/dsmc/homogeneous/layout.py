@@ -12,7 +12,7 @@ is one edit here; nothing else counts positions.
     counts        per group: integer tallies (candidates, collisions, majorant
                   exceedances, repeated collisions); shape (groups, COUNTS.width)
     rng           per group one xoshiro256** state, then one per regrouping chunk:
-                  shape (groups + chunks, 4) (granseg.dsmc.setup.regroup_chunks)
+                  shape (groups + chunks, 4) (granseg.dsmc.homogeneous.setup.regroup_chunks)
     gb            the gas groups' row boundaries (their sizes change at every regrouping)
 
 ``clock`` is the step up to which a row's lazy thermostat kicks (and, for intruders,

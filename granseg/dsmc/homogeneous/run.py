@@ -86,6 +86,22 @@ def _run(sc: Scene, su: Setup, spec: KernelSpec, kern, out, resume: bool, progre
     return res
 
 
+def reanalyse(sc: Scene, st: dict[str, np.ndarray], *,
+              last_batches: int | None = None) -> Result:
+    """The Result of a stored homogeneous state (a checkpoint's arrays, its samples ts_*)
+    by the current estimators. last_batches: only None (the whole production; the batches
+    of a homogeneous run are cut from its series at analysis time)."""
+    if last_batches is not None:
+        raise ValueError(f"last_batches = {last_batches!r} is invalid for a homogeneous run; "
+                         "allowed: None (its batches are not stored)")
+    su, spec = setup(sc), spec_for(sc)
+    st = dict(st)
+    ts = {k[3:]: st.pop(k) for k in list(st) if k.startswith("ts_")}
+    complete = int(st["block"]) >= su.n_equil + su.n_prod
+    return analyse(sc, su, spec, st, series_arrays({k: list(v) for k, v in ts.items()}),
+                   complete)
+
+
 class Workspace:
     """Scratch arrays of a block (not part of the state: rebuilt on resume)."""
 

@@ -63,6 +63,26 @@ def load_or_extend(path, scene: dict, su: SlabSetup) -> dict[str, np.ndarray]:
     return st
 
 
+def reanalyse(sc: Scene, st: dict[str, np.ndarray], *,
+              last_batches: int | None = None) -> SlabResult:
+    """The SlabResult of a stored slab state (a checkpoint's arrays) by the current
+    estimators, over its last `last_batches` production batches that hold data (all when
+    None): every batch's accumulators are in the state, so a window is a slice of them."""
+    su, spec = setup(sc), spec_for(sc)
+    st = dict(st)
+    complete = int(st["block"]) >= su.n_equil + su.n_prod
+    if last_batches is not None:
+        used = np.flatnonzero(st["acc_n"][:, 0] > 0)
+        if isinstance(last_batches, bool) or not isinstance(last_batches, int) \
+                or not 2 <= last_batches <= used.size:
+            raise ValueError(f"last_batches = {last_batches!r} is invalid; allowed: None or an "
+                             f"integer in [2, {used.size}] (the batches holding data)")
+        keep = used[used.size - last_batches:]
+        for k in ("acc_prof", "acc_tally", "acc_n"):
+            st[k] = st[k][keep[0]:]
+    return analyse(sc, su, spec, st, complete)
+
+
 def run(sc: Scene, *, out: "str | Path | None" = None, resume: bool = False,
         progress: bool = True, max_blocks: int | None = None,
         threads: int | None = None) -> SlabResult:

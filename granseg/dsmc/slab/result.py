@@ -3,22 +3,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import ClassVar
 
 import numpy as np
 
-from ..results import json_summary
+from ..results import RunResult, value_and_error
 
 
 @dataclass
-class SlabResult:
+class SlabResult(RunResult):
     """Statistics of one slab run (one standard error) and its profiles."""
 
-    scene: dict[str, Any]
-    seed: int
-    operators: list[str]
-    complete: bool
-    kernel: str = ""
+    BULKY: ClassVar[str] = "profiles"
+
     Lambda: float = math.nan
     Lambda_err: float = math.nan
     Lambda_status: str = "not measured"
@@ -65,13 +62,15 @@ class SlabResult:
     kappa_enskog_ratio_err: float = math.nan
     nu_coll_gas: float = math.nan  # collisions per particle, units of the local nu
     nu_coll_intruder: float = math.nan
-    collisions: int = 0
-    acceptance: float = math.nan
-    exceedances: int = 0
-    steps: int = 0
-    wall_time: float = 0.0
     profiles: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
 
-    def summary(self) -> dict[str, Any]:
-        """Everything but the profiles, JSON-ready."""
-        return json_summary(self, "profiles")
+    def headline(self) -> str:
+        """Lambda ± error with its status (and the error's flag), gamma, the bulk's phi, and
+        the theory's Lambda at the compared Sonine orders."""
+        f = value_and_error
+        status = self.Lambda_status + (f"; {self.Lambda_error_flag}" if self.Lambda_error_flag
+                                       else "")
+        theory = ", ".join(f"[{k}] {v:.4g}" for k, v in self.Lambda_theory.items()) or "-"
+        return (f"{self.name}: Lambda = {f(self.Lambda, self.Lambda_err)} ({status})   "
+                f"gamma = {f(self.gamma, self.gamma_err)}   phi_bulk = {self.phi_bulk:.4g}   "
+                f"theory Lambda {theory}")

@@ -20,7 +20,7 @@ A scene with a [geometry] section of kind slab or periodic runs the slab wing (g
                 sigma12 along the collision direction from the intruder's centre: a number
                 in [0, 1] (default 1/2, the midpoint of the centres) or "consistent" (the
                 fraction for which the tracer's equilibrium force matches the chemical
-                potential (7.4); d = 3), see granseg.dsmc.enskog_slab
+                potential (7.4); d = 3), see granseg.dsmc.slab.enskog
 
 Spatial Enskog collisions themselves are asked for by effects.dense with system.phi > 0 in
 a slab scene; the section only tunes them, and a scene that does not name it does not get it.
