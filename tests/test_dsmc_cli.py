@@ -92,3 +92,18 @@ def test_slab_scene_text_and_json(tmp_path, capsys):
     assert out["scene"]["enskog"]["contact0"] == 0.5 and out["Lambda_status"]
     assert list(out["Lambda_theory"]) == [str(k) for k in COMPARE_ORDERS]
     assert text == SlabResult.from_json(out).headline()  # resumed: the same run, the same line
+
+
+def test_help_describes_both_geometries(capsys):
+    """`granseg simulate --help` names the homogeneous box and the slab wing, and --set's
+    help the optional [enskog] section; so does the package's docstring."""
+    import pytest
+
+    import granseg.dsmc
+
+    with pytest.raises(SystemExit):
+        cli.main(["simulate", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "homogeneous box" in text and "slab" in text and "periodic box" in text
+    assert "enskog.contact0" in text
+    assert "SlabResult" in granseg.dsmc.__doc__ and "Result (homogeneous" in granseg.dsmc.__doc__

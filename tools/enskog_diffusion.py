@@ -114,17 +114,18 @@ def analysed(sc: dict, runs: str, r: dict) -> dict:
     """The finished slab run's statistics over the last ANALYSED[phi] of its production,
     recomputed from its checkpoint (which keeps every batch's accumulators) by the current
     estimators; wall_time and kernel from the run's result."""
-    from granseg.dsmc import checkpoint, slab_run
+    from granseg.dsmc import checkpoint
+    from granseg.dsmc.slab import analysis, setup as slab_setup, spec as slab_spec
     from granseg.dsmc.scene import load_scene
     scene = load_scene(sc)
-    su, spec = slab_run.setup(scene), slab_run.spec_for(scene)
+    su, spec = slab_setup.setup(scene), slab_spec.spec_for(scene)
     st = checkpoint.load(Path(runs) / sc["name"] / "checkpoint.npz", scene.to_dict())
     b = sc["budget"]
     keep = round(b["batches"] * ANALYSED[sc["system"]["phi"]] / b["duration"])
-    trace = slab_run.statistics(scene, su, spec, st, True).Lambda_trace  # whole production
+    trace = analysis.analyse(scene, su, spec, st, True).Lambda_trace  # whole production
     for k in ("acc_prof", "acc_tally", "acc_n"):
         st[k] = st[k][b["batches"] - keep:]
-    out = slab_run.statistics(scene, su, spec, st, True).summary()
+    out = analysis.analyse(scene, su, spec, st, True).summary()
     out.update(wall_time=r["wall_time"], kernel=r["kernel"], Lambda_trace_all=trace)
     out["start_memory"], out["start_memory_err"] = start_memory(
         trace, b["equilibration"] / 2, b["duration"], keep / b["batches"],

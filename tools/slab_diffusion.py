@@ -36,7 +36,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import granseg  # noqa: E402
-from granseg.dsmc import simulate, slab_run  # noqa: E402
+from granseg.dsmc import simulate  # noqa: E402
+from granseg.dsmc.slab.profiles import cell_profiles  # noqa: E402
+from granseg.dsmc.slab.setup import setup as slab_setup  # noqa: E402
 from granseg.dsmc.scene import load_scene  # noqa: E402
 
 
@@ -62,7 +64,7 @@ def local_slices(point: dict, scene: dict, slab_runs: Path, bins: int,
     """(g*_b, Lambda_b, cov(Lambda), var(g*)) of the bulk slices of one gravity run, from its
     checkpoint's production batches (merged into `blocks` blocks for the jackknife)."""
     sc = load_scene(scene)
-    su = slab_run.setup(sc)
+    su = slab_setup(sc)
     with np.load(slab_runs / sc.label() / "checkpoint.npz") as z:
         P, Tl, An = z["acc_prof"], z["acc_tally"], z["acc_n"]
     k = P.shape[0] // blocks * blocks
@@ -82,8 +84,8 @@ def local_slices(point: dict, scene: dict, slab_runs: Path, bins: int,
         return np.array(out)
 
     tot = (P.sum(0), Tl.sum(0), An.sum(0))
-    full = est(slab_run.cell_profiles(su, *tot[:2], tot[2][0], tot[2][1]))
-    reps = np.array([est(slab_run.cell_profiles(su, tot[0] - P[i], tot[1] - Tl[i],
+    full = est(cell_profiles(su, *tot[:2], tot[2][0], tot[2][1]))
+    reps = np.array([est(cell_profiles(su, tot[0] - P[i], tot[1] - Tl[i],
                                                 tot[2][0] - An[i, 0], tot[2][1] - An[i, 1]))
                      for i in range(blocks)])
     dev = reps - reps.mean(0)
