@@ -50,3 +50,17 @@ def test_reanalyse_window_is_the_last_batches(tmp_path):
             reanalyse(tmp_path / "rs", last_batches=bad)
     with pytest.raises(ValueError, match="run_dir"):
         reanalyse(tmp_path / "nothing")
+
+
+def test_slab_checkpoints_do_not_run_the_analysis(tmp_path, monkeypatch):
+    """A checkpoint after every block (checkpoint_every tiny) saves the state only: the
+    analysis runs once, at the end of the call, and its profiles.csv is written then."""
+    from granseg.dsmc.slab import loop
+
+    calls = []
+    analyse = loop.analyse
+    monkeypatch.setattr(loop, "analyse", lambda *a, **k: calls.append(1) or analyse(*a, **k))
+    scene = {**SLAB, "budget": {**SLAB["budget"], "checkpoint_every": 1e-9}}
+    simulate(scene, out=tmp_path, progress=False)
+    assert len(calls) == 1
+    assert (tmp_path / "rs" / "profiles.csv").read_text().count("\n") == 1 + 24
