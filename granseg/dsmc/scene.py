@@ -8,7 +8,9 @@ A scene is a TOML file (or an equivalent dict) with the sections
     [budget]       particles, intruders, dt and durations in units of 1/nu, seed, ...
     [sweep]        optional: lists of values for keys of [system] (cartesian product)
 
-plus the top-level ``name`` and ``description``. Unknown keys and out-of-range values raise
+and, for the slab wing (a walled slab or a periodic box resolved along z), [geometry],
+[walls], [field] and the optional [enskog] (granseg.dsmc.slab.sections); a scene without
+[geometry] is the homogeneous box. Plus the top-level ``name`` and ``description``. Unknown keys and out-of-range values raise
 ValueError naming the key and the allowed range. Every number must be finite (TOML accepts
 ``inf`` and ``nan``; a scene does not), and sizes have upper limits (:data:`LIMITS`) so that a
 typo cannot ask for 1e11 particles or 1e5 hours of run time. Times are in units of 1/nu with
@@ -26,7 +28,7 @@ from pathlib import Path
 from typing import Any, Iterator, Mapping
 
 from ..parameters import M_RANGE, OMEGA_RANGE, PHI_MAX
-from . import enskog_scene, slab_scene
+from .slab import sections as slab_sections
 
 #: Defaults of every section; a key absent here is unknown.
 DEFAULTS: dict[str, dict[str, Any]] = {
@@ -42,11 +44,11 @@ DEFAULTS: dict[str, dict[str, Any]] = {
         "checkpoint_every": 30.0, "group_size": 4096, "regroup_every": 0.25,
     },
 }
-#: Optional sections of the slab geometry (granseg.dsmc.slab_scene); a scene that names
+#: Optional sections of the slab geometry (granseg.dsmc.slab.sections); a scene that names
 #: [geometry] gets all three with their defaults, a homogeneous scene none of them.
-SLAB_DEFAULTS = slab_scene.DEFAULTS
-#: Optional sections that exist only when named: [enskog] (granseg.dsmc.enskog_scene).
-OPTIONAL_DEFAULTS = enskog_scene.DEFAULTS
+SLAB_DEFAULTS = slab_sections.DEFAULTS
+#: Optional sections that exist only when named: [enskog] (granseg.dsmc.slab.sections).
+OPTIONAL_DEFAULTS = slab_sections.ENSKOG_DEFAULTS
 TOP_LEVEL = ({"name", "description", "sweep"} | set(DEFAULTS) | set(SLAB_DEFAULTS)
              | set(OPTIONAL_DEFAULTS))
 SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
@@ -140,6 +142,11 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
                "<= budget.intruders", ob["subensembles"])
 
 
+def is_dense(spec: Mapping[str, Mapping[str, Any]]) -> bool:
+    """A dense point (the one definition, see Scene.dense): effects.dense and phi > 0."""
+    return bool(spec["effects"]["dense"] and spec["system"]["phi"] > 0)
+
+
 def _is_num(x: Any) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
@@ -171,6 +178,12 @@ class Scene:
     def geometry(self) -> str:
         """'homogeneous', or the slab geometry's kind ('slab', 'periodic')."""
         return self.spec["geometry"]["kind"] if "geometry" in self.spec else "homogeneous"
+
+    @property
+    def dense(self) -> bool:
+        """Enskog collisions (contact values chi, chi0 of (7.2), (7.3); in a slab the
+        spatial Enskog collisions): effects.dense with system.phi > 0."""
+        return is_dense(self.spec)
 
     @property
     def is_sweep(self) -> bool:
@@ -262,8 +275,8 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
         if trial["system"]["alpha0"] is None:
             trial["system"]["alpha0"] = trial["system"]["alpha"]
         if "geometry" in trial:
-            slab_scene.validate(trial)
-        enskog_scene.validate(trial)
+            slab_sections.validate(trial)
+        slab_sections.validate_enskog(trial, is_dense(trial))
         _validate_point(trial)
     name = str(raw.get("name", "scene"))
     return Scene(name=name, spec=spec, sweep=sweep, description=str(raw.get("description", "")))
@@ -325,8 +338,9 @@ def _set_dotted(raw: dict[str, Any], key: str, value: Any) -> None:
     if section == "sweep":
         if sub not in SWEEPABLE:
             raise ValueError(f"unknown key 'sweep.{sub}'; sweepable: {sorted(SWEEPABLE)}")
-    elif section not in (all_ := {**DEFAULTS, **SLAB_DEFAULTS}) or sub not in all_[section]:
-        raise ValueError(f"unknown key '{section}.{sub}'")
+    elif section not in (all_ := {**DEFAULTS, **SLAB_DEFAULTS, **OPTIONAL_DEFAULTS}) \
+            or sub not in all_[section]:
+        raise ValueError(f"unknown key '{section}.{sub}'; sections: {sorted(all_)}")
     raw.setdefault(section, {})
     raw[section][sub] = value
     if section == "system" and sub in raw.get("sweep", {}):
