@@ -72,6 +72,14 @@ def phi_units(d_: sp.Expr) -> sp.Expr:
     return sp.pi ** (d_ / 2) / (2 ** (d_ - 1) * d_ * sp.gamma(d_ / 2))
 
 
+def density_transfer_factor(d_: sp.Expr, slot: sp.Expr = dmu0) -> sp.Expr:
+    """The one velocity-independent factor of the ∇ln n collisional transfer in every row of
+    𝓒0's source (multiplying ``transfer_element(j, 0)``, engine units n = σ = 1):
+    slot/(χ0 ((1+ω)/2)^d π^(d/2)/Γ(d/2+1)), slot = φ∂φ(μ0/T) in the revised Enskog theory.
+    ``derivations.contact_rule`` derives what the slot holds when χ0 is read at a point."""
+    return slot / (chi0 * ((1 + omega) / 2) ** d_ * sp.pi ** (d_ / 2) / sp.gamma(d_ / 2 + 1))
+
+
 def _project(j: int, h: sp.Expr, x: sp.Symbol, d_: sp.Expr, theta_value: sp.Expr = th) -> sp.Expr:
     """∫ f0M V·V S^(j)(x) h(x) = d/(2θ) <S^j h>  (x = θV², f0M normalized to 1)."""
     return d_ / (2 * theta_value) * ci._weight_moment(ci.sonine(j, x, d_) * h, x, d_)
@@ -101,7 +109,7 @@ def intruder_sources(N: int, d_: sp.Expr, horner: bool = False) -> dict[str, sp.
         return ci.transfer_element(j, k, d_, horner)
 
     to_phi = phi / phi_units(d_)
-    mu0_factor = dmu0 / (chi0 * ((1 + omega) / 2) ** d_ * sp.pi ** (d_ / 2) / sp.gamma(d_ / 2 + 1))
+    mu0_factor = density_transfer_factor(d_)
     h_A = -((x - d_ / 2) - th * pressure(d_))
     h_C = -((x - d_ / 2) * phi * dgamma / gamma - th * beta(d_))
     kin = {k: [_project(j, h, x, d_) if j < 2 else 0 for j in range(N)]

@@ -20,6 +20,10 @@ temperature-ratio solver stay separate, swappable modules):
     chi, dchi      gas-gas contact value chi(phi) and d chi/d phi            (7.2)
     chi0, dchi0    intruder-gas contact value chi0(phi, omega) and d/d phi   (7.3)
     dmu0     phi * d(mu0/T)/d phi at constant T, n0                          (7.4)
+             (the slot of the grad-n collisional transfer: the revised Enskog theory's
+             value; the standard theory puts X(1/2) there, derivations/contact_rule.py)
+    contact  c, the fraction of sigma12 from the intruder's centre where the standard
+             Enskog equation reads chi0 (1/2: the midpoint)
 """
 from __future__ import annotations
 
@@ -40,6 +44,7 @@ dchi = sp.Symbol("dchi", real=True)
 chi0 = sp.Symbol("chi0", positive=True)
 dchi0 = sp.Symbol("dchi0", real=True)
 dmu0 = sp.Symbol("dmu0", real=True)
+contact = sp.Symbol("c", nonnegative=True)
 
 #: The physical parameters in the one order every argument list uses: the generated
 #: ``evaluate`` driver, its calls of the kernels, and the package side
