@@ -1,8 +1,8 @@
 # GENERATED FILE - DO NOT EDIT.
 # Emitted by tools/regenerate.py from the SymPy derivations
-#   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py, derivations/higher_sonine.py, derivations/tables/moments_d2.json
+#   derivations/closures.py, derivations/contact_rule.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py, derivations/higher_sonine.py, derivations/tables/moments_d2.json
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 494cf9ad058bd49befa794282baad9ac64832a932e967d397d312bd90a39d489
+# sources-sha256: 816283fe153d9e695788d8c632425eaba50f877d9f43329ad18cf3ad4a36c6b6
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 and mu0 (virial route)).
 
@@ -11,6 +11,9 @@ and ``transport_block<N>`` (the Sonine orders solved in the kernel: one straight
 body looped over a block of points, which the compiler vectorises). ``evaluate``
 loops over flat parameter arrays and runs the whole chain
 closures -> gamma (n4.1) -> d gamma/d phi (n7) -> transport (order 1, 2, 3, 4, 5, 6) -> Lambda (4).
+The kinetic equation (revised or standard Enskog) decides one input of the
+transport, the grad-n transfer slot: phi d(mu0/T)/dphi (revised, the paper's) or X(1/2) of
+``transfer_standard`` (standard: chi0 at the midpoint); derivations/contact_rule.py.
 The package reaches this module only through granseg.chain.
 """
 import math
@@ -23,6 +26,8 @@ D = 2
 ORDERS = (1, 2, 3, 4, 5, 6,)
 #: Whether the closure provides the intruder chemical potential (needed by D* for phi > 0).
 HAS_MU0 = True
+#: The kinetic equations ``evaluate`` offers (standard_enskog=False is the first).
+KINETIC_EQUATIONS = ("revised", "standard", )
 #: Columns of the array filled by ``evaluate``.
 FIELDS = ("gamma", "dgamma_dphi", "chi", "chi0", "p_star", "beta", "zeta_star", "zeta0_star", "nu_D_star", "D0_star", "D_star", "DT_star", "Lambda", "iterations", )
 
@@ -47,6 +52,28 @@ def closures(phi, omega):
     dchi0 = omega*t7 + t3 + ((9.0/4.0))*t4*t5*t6
     dmu0 = -(1.0/8.0)*phi*(-2*omega*t9 + 16*omega + 9*phi*t8 - 16*phi - 14*t5 + t8*t9 + 8*t8 + 8*t9 + 8)/t1**3
     return (chi, dchi, chi0, dchi0, dmu0)
+
+
+@njit(cache=True)
+def transfer_standard(phi, omega, chi0, dchi0):
+    """X(1/2) = 2^d phi ((1+omega)/2)^d (chi0 + phi dchi0/2): the grad-n transfer coefficient of the standard Enskog equation (chi0 at the midpoint), in the slot of phi d(mu0/T)/dphi. (K6)"""
+    dmu0 = ((1.0/2.0))*phi*(2*chi0 + dchi0*phi)*(omega + 1)**2
+    return dmu0
+
+
+@njit(cache=True)
+def contact_transfer(phi, omega, chi0, dchi0, c):
+    """X(c): the grad-n transfer coefficient with chi0 read at the fraction c of sigma12 from the intruder. (K6)"""
+    X = phi*(omega + 1)**2*(c*dchi0*phi + chi0)
+    return X
+
+
+@njit(cache=True)
+def consistent_contact(phi, omega, chi0, dchi0, dmu0):
+    """c* with X(c*) = phi d(mu0/T)/dphi: the contact point of the revised equation. (K8)"""
+    t0 = chi0*phi
+    c_star = -(-dmu0 + omega**2*t0 + 2*omega*t0 + t0)/(dchi0*phi**2*(omega + 1)**2)
+    return c_star
 
 
 @njit(cache=True)
@@ -1906,11 +1933,13 @@ def solve_gamma(M, omega, alpha, alpha0, chi, chi0):
 
 
 @njit(cache=True)
-def evaluate_sonine1(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine1(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 1 (one compiled driver per order: a call in one order
     never compiles the kernels of the others)."""
     for i in range(M.shape[0]):
         chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+        if standard_enskog:
+            dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
         if equipartition:
             gamma, iterations = 1.0, 0
             dgamma_dphi_ = 0.0
@@ -1942,11 +1971,13 @@ def evaluate_sonine1(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 
 
 @njit(cache=True)
-def evaluate_sonine2(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine2(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 2 (one compiled driver per order: a call in one order
     never compiles the kernels of the others)."""
     for i in range(M.shape[0]):
         chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+        if standard_enskog:
+            dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
         if equipartition:
             gamma, iterations = 1.0, 0
             dgamma_dphi_ = 0.0
@@ -1977,7 +2008,7 @@ def evaluate_sonine2(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 
 
 @njit(cache=True)
-def evaluate_sonine3(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine3(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 3 (one compiled driver per order: a call in one order
     never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block3 on the block (vectorised), then Lambda."""
@@ -1989,6 +2020,8 @@ def evaluate_sonine3(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+            if standard_enskog:
+                dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
             if equipartition:
                 gamma, iterations = 1.0, 0
                 dgamma_dphi_ = 0.0
@@ -2037,7 +2070,7 @@ def evaluate_sonine3(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 
 
 @njit(cache=True)
-def evaluate_sonine4(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine4(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 4 (one compiled driver per order: a call in one order
     never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block4 on the block (vectorised), then Lambda."""
@@ -2049,6 +2082,8 @@ def evaluate_sonine4(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+            if standard_enskog:
+                dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
             if equipartition:
                 gamma, iterations = 1.0, 0
                 dgamma_dphi_ = 0.0
@@ -2097,7 +2132,7 @@ def evaluate_sonine4(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 
 
 @njit(cache=True)
-def evaluate_sonine5(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine5(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 5 (one compiled driver per order: a call in one order
     never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block5 on the block (vectorised), then Lambda."""
@@ -2109,6 +2144,8 @@ def evaluate_sonine5(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+            if standard_enskog:
+                dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
             if equipartition:
                 gamma, iterations = 1.0, 0
                 dgamma_dphi_ = 0.0
@@ -2157,7 +2194,7 @@ def evaluate_sonine5(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 
 
 @njit(cache=True)
-def evaluate_sonine6(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine6(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 6 (one compiled driver per order: a call in one order
     never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block6 on the block (vectorised), then Lambda."""
@@ -2169,6 +2206,8 @@ def evaluate_sonine6(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+            if standard_enskog:
+                dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
             if equipartition:
                 gamma, iterations = 1.0, 0
                 dgamma_dphi_ = 0.0
@@ -2220,14 +2259,16 @@ def evaluate_sonine6(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 DRIVERS = {1: evaluate_sonine1, 2: evaluate_sonine2, 3: evaluate_sonine3, 4: evaluate_sonine4, 5: evaluate_sonine5, 6: evaluate_sonine6, }
 
 
-def evaluate(M, omega, phi, alpha, alpha0, gstar, order, use_dgamma, equipartition, out):
+def evaluate(M, omega, phi, alpha, alpha0, gstar, order, use_dgamma, equipartition, out, standard_enskog=False):
     """Fill out[i, :] with FIELDS for each parameter point i (flat float64 arrays).
 
     order: Sonine order; use_dgamma=False drops d gamma/d phi (the criterion of
-    the paper's Ref. [G08]); equipartition=True imposes T0 = T (gamma = 1).
+    the paper's Ref. [G08]); equipartition=True imposes T0 = T (gamma = 1);
+    standard_enskog=True solves the standard Enskog equation (chi0 at the midpoint of the
+    centres) instead of the paper's revised one: D* only changes.
     gstar = -inf selects the |g*| -> infinity limit: the Lambda column then holds
     lim Lambda/|g*| = (D0* + D*)/(beta D0*).
     """
     if order not in DRIVERS:
         raise ValueError(f"order must be one of {sorted(DRIVERS)}, got {order!r}")
-    DRIVERS[order](M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out)
+    DRIVERS[order](M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, bool(standard_enskog), out)

@@ -1,8 +1,8 @@
 # GENERATED FILE - DO NOT EDIT.
 # Emitted by tools/regenerate.py from the SymPy derivations
-#   derivations/closures.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py, derivations/higher_sonine.py, derivations/tables/moments_d3.json
+#   derivations/closures.py, derivations/contact_rule.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py, derivations/higher_sonine.py, derivations/tables/moments_d3.json
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: d1997e5548b0bd48f0d8582b6097ead480ac0994acbdd4183aff73e39e286d5b
+# sources-sha256: 0d2fb384d3521dcf6abb5e2ec6d81671a586f1b3752fa54c203f341abbe4387a
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 3 (hard spheres: Carnahan-Starling (7.2), BMCSL (7.3), (7.4)).
 
@@ -11,6 +11,9 @@ and ``transport_block<N>`` (the Sonine orders solved in the kernel: one straight
 body looped over a block of points, which the compiler vectorises). ``evaluate``
 loops over flat parameter arrays and runs the whole chain
 closures -> gamma (n4.1) -> d gamma/d phi (n7) -> transport (order 1, 2, 3, 4, 5, 6) -> Lambda (4).
+The kinetic equation (revised or standard Enskog) decides one input of the
+transport, the grad-n transfer slot: phi d(mu0/T)/dphi (revised, the paper's) or X(1/2) of
+``transfer_standard`` (standard: chi0 at the midpoint); derivations/contact_rule.py.
 The package reaches this module only through granseg.chain.
 """
 import math
@@ -23,6 +26,8 @@ D = 3
 ORDERS = (1, 2, 3, 4, 5, 6,)
 #: Whether the closure provides the intruder chemical potential (needed by D* for phi > 0).
 HAS_MU0 = True
+#: The kinetic equations ``evaluate`` offers (standard_enskog=False is the first).
+KINETIC_EQUATIONS = ("revised", "standard", )
 #: Columns of the array filled by ``evaluate``.
 FIELDS = ("gamma", "dgamma_dphi", "chi", "chi0", "p_star", "beta", "zeta_star", "zeta0_star", "nu_D_star", "D0_star", "D_star", "DT_star", "Lambda", "iterations", )
 
@@ -57,6 +62,29 @@ def closures(phi, omega):
     dchi0 = 6*omega*phi*t3*t6 + t11*t14*t15 + 6*t12*t13*t4 + t7 + t9
     dmu0 = -phi*(6*omega*phi - phi*t17 + 3*phi + 9*t10*t11 - t10*t8 - t15*t16 - t16*t18 + 2*t16*t19 - t16 - t17*t19 - t17 - t18 + t19 - t8 - 1)/t1**4
     return (chi, dchi, chi0, dchi0, dmu0)
+
+
+@njit(cache=True)
+def transfer_standard(phi, omega, chi0, dchi0):
+    """X(1/2) = 2^d phi ((1+omega)/2)^d (chi0 + phi dchi0/2): the grad-n transfer coefficient of the standard Enskog equation (chi0 at the midpoint), in the slot of phi d(mu0/T)/dphi. (K6)"""
+    dmu0 = ((1.0/2.0))*phi*(2*chi0 + dchi0*phi)*(omega + 1)**3
+    return dmu0
+
+
+@njit(cache=True)
+def contact_transfer(phi, omega, chi0, dchi0, c):
+    """X(c): the grad-n transfer coefficient with chi0 read at the fraction c of sigma12 from the intruder. (K6)"""
+    X = phi*(omega + 1)**3*(c*dchi0*phi + chi0)
+    return X
+
+
+@njit(cache=True)
+def consistent_contact(phi, omega, chi0, dchi0, dmu0):
+    """c* with X(c*) = phi d(mu0/T)/dphi: the contact point of the revised equation. (K8)"""
+    t0 = chi0*phi
+    t1 = 3*t0
+    c_star = -(-dmu0 + omega**3*t0 + omega**2*t1 + omega*t1 + t0)/(dchi0*phi**2*(omega + 1)**3)
+    return c_star
 
 
 @njit(cache=True)
@@ -1976,11 +2004,13 @@ def solve_gamma(M, omega, alpha, alpha0, chi, chi0):
 
 
 @njit(cache=True)
-def evaluate_sonine1(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine1(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 1 (one compiled driver per order: a call in one order
     never compiles the kernels of the others)."""
     for i in range(M.shape[0]):
         chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+        if standard_enskog:
+            dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
         if equipartition:
             gamma, iterations = 1.0, 0
             dgamma_dphi_ = 0.0
@@ -2012,11 +2042,13 @@ def evaluate_sonine1(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 
 
 @njit(cache=True)
-def evaluate_sonine2(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine2(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 2 (one compiled driver per order: a call in one order
     never compiles the kernels of the others)."""
     for i in range(M.shape[0]):
         chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+        if standard_enskog:
+            dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
         if equipartition:
             gamma, iterations = 1.0, 0
             dgamma_dphi_ = 0.0
@@ -2047,7 +2079,7 @@ def evaluate_sonine2(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 
 
 @njit(cache=True)
-def evaluate_sonine3(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine3(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 3 (one compiled driver per order: a call in one order
     never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block3 on the block (vectorised), then Lambda."""
@@ -2059,6 +2091,8 @@ def evaluate_sonine3(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+            if standard_enskog:
+                dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
             if equipartition:
                 gamma, iterations = 1.0, 0
                 dgamma_dphi_ = 0.0
@@ -2107,7 +2141,7 @@ def evaluate_sonine3(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 
 
 @njit(cache=True)
-def evaluate_sonine4(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine4(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 4 (one compiled driver per order: a call in one order
     never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block4 on the block (vectorised), then Lambda."""
@@ -2119,6 +2153,8 @@ def evaluate_sonine4(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+            if standard_enskog:
+                dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
             if equipartition:
                 gamma, iterations = 1.0, 0
                 dgamma_dphi_ = 0.0
@@ -2167,7 +2203,7 @@ def evaluate_sonine4(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 
 
 @njit(cache=True)
-def evaluate_sonine5(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine5(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 5 (one compiled driver per order: a call in one order
     never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block5 on the block (vectorised), then Lambda."""
@@ -2179,6 +2215,8 @@ def evaluate_sonine5(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+            if standard_enskog:
+                dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
             if equipartition:
                 gamma, iterations = 1.0, 0
                 dgamma_dphi_ = 0.0
@@ -2227,7 +2265,7 @@ def evaluate_sonine5(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 
 
 @njit(cache=True)
-def evaluate_sonine6(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out):
+def evaluate_sonine6(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, standard_enskog, out):
     """``evaluate`` in Sonine order 6 (one compiled driver per order: a call in one order
     never compiles the kernels of the others), 128 points at a time: the state of each
     point, then transport_block6 on the block (vectorised), then Lambda."""
@@ -2239,6 +2277,8 @@ def evaluate_sonine6(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
         for j in range(b):
             i = start + j
             chi, dchi, chi0, dchi0, dmu0 = closures(phi[i], omega[i])
+            if standard_enskog:
+                dmu0 = transfer_standard(phi[i], omega[i], chi0, dchi0)
             if equipartition:
                 gamma, iterations = 1.0, 0
                 dgamma_dphi_ = 0.0
@@ -2290,14 +2330,16 @@ def evaluate_sonine6(M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartit
 DRIVERS = {1: evaluate_sonine1, 2: evaluate_sonine2, 3: evaluate_sonine3, 4: evaluate_sonine4, 5: evaluate_sonine5, 6: evaluate_sonine6, }
 
 
-def evaluate(M, omega, phi, alpha, alpha0, gstar, order, use_dgamma, equipartition, out):
+def evaluate(M, omega, phi, alpha, alpha0, gstar, order, use_dgamma, equipartition, out, standard_enskog=False):
     """Fill out[i, :] with FIELDS for each parameter point i (flat float64 arrays).
 
     order: Sonine order; use_dgamma=False drops d gamma/d phi (the criterion of
-    the paper's Ref. [G08]); equipartition=True imposes T0 = T (gamma = 1).
+    the paper's Ref. [G08]); equipartition=True imposes T0 = T (gamma = 1);
+    standard_enskog=True solves the standard Enskog equation (chi0 at the midpoint of the
+    centres) instead of the paper's revised one: D* only changes.
     gstar = -inf selects the |g*| -> infinity limit: the Lambda column then holds
     lim Lambda/|g*| = (D0* + D*)/(beta D0*).
     """
     if order not in DRIVERS:
         raise ValueError(f"order must be one of {sorted(DRIVERS)}, got {order!r}")
-    DRIVERS[order](M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, out)
+    DRIVERS[order](M, omega, phi, alpha, alpha0, gstar, use_dgamma, equipartition, bool(standard_enskog), out)

@@ -4,6 +4,10 @@
     -> p*, beta, zeta*, zeta0*, nu_D* (n1), (2.2), (n5), (n6), (n4)
     -> D0*, D^T*, D* in Sonine order N -> Lambda (4)
 
+for one of two kinetic equations, ``enskog="revised"`` (the paper's, default) or
+``"standard"`` (chi0 at the midpoint of the centres), which differ only in the grad-n
+transfer coefficient that feeds D* (derivations/contact_rule.py)
+
 runs in one compiled loop, ``evaluate`` of the generated module for the dimension
 (generated/kernels_d<d>.py, installed as ``granseg._generated``; docs/THEORY.md says why
 the loop is emitted there). This module is the only one that touches those modules:
@@ -25,7 +29,7 @@ from types import ModuleType
 
 import numpy as np
 
-from .parameters import PARAMETERS, Parameters, check_order, prepare
+from .parameters import DEFAULT_ENSKOG, PARAMETERS, Parameters, check_enskog, check_order, prepare
 
 
 @lru_cache(maxsize=None)
@@ -59,12 +63,18 @@ def validate(d, M, omega, phi, alpha, alpha0=None, gstar=0.0, order=1) -> tuple[
     return p, order
 
 
-def _table(p: Parameters, order: int, dgamma: bool, equipartition: bool) -> np.ndarray:
+def standard_flag(enskog: str) -> bool:
+    """The generated drivers' switch: True for the standard Enskog equation (validated)."""
+    return check_enskog(enskog) == "standard"
+
+
+def _table(p: Parameters, order: int, dgamma: bool, equipartition: bool,
+           enskog: str = DEFAULT_ENSKOG) -> np.ndarray:
     """The compiled chain's output array out[point, field] (columns FIELDS)."""
     mod = kernels(p.d)
     flat = p.flat()
     out = np.empty((flat[0].size, len(mod.FIELDS)))
-    mod.evaluate(*flat, order, bool(dgamma), bool(equipartition), out)
+    mod.evaluate(*flat, order, bool(dgamma), bool(equipartition), out, standard_flag(enskog))
     return out
 
 
@@ -72,13 +82,14 @@ def _columns(out: np.ndarray, p: Parameters) -> dict[str, np.ndarray]:
     return {name: out[:, i].reshape(p.shape) for i, name in enumerate(fields(p.d))}
 
 
-def run(p: Parameters, order: int, *, dgamma: bool = True, equipartition: bool = False) -> dict[str, np.ndarray]:
+def run(p: Parameters, order: int, *, dgamma: bool = True, equipartition: bool = False,
+        enskog: str = DEFAULT_ENSKOG) -> dict[str, np.ndarray]:
     """The compiled chain on validated parameters: {field: array of p.shape}.
 
     dgamma=False drops d gamma/d phi from D* (the criterion of the paper's Ref. [G08]);
-    equipartition=True imposes T0 = T.
+    equipartition=True imposes T0 = T; enskog: "revised" (the paper's) or "standard".
     """
-    return _columns(_table(p, order, dgamma, equipartition), p)
+    return _columns(_table(p, order, dgamma, equipartition, enskog), p)
 
 
 def require_finite(values: dict[str, np.ndarray], names, p: Parameters) -> None:
@@ -92,15 +103,17 @@ def require_finite(values: dict[str, np.ndarray], names, p: Parameters) -> None:
 
 
 def evaluate(d, M, omega, phi, alpha, alpha0=None, gstar=0.0, order=1, *, dgamma=True,
-             equipartition=False) -> tuple[Parameters, dict[str, np.ndarray]]:
+             equipartition=False, enskog: str = DEFAULT_ENSKOG) -> tuple[Parameters, dict[str, np.ndarray]]:
     """Validate, run the chain once and check that every field is finite.
 
     Returns the validated parameters and {field: array}: gamma, dgamma_dphi, chi, chi0,
     p_star, beta, zeta_star, zeta0_star, nu_D_star, D0_star, D_star, DT_star, Lambda
-    (at gstar; lim Lambda/|g*| for gstar = -inf) and the solver's iterations.
+    (at gstar; lim Lambda/|g*| for gstar = -inf) and the solver's iterations, of the
+    kinetic equation ``enskog`` ("revised", the paper's, or "standard").
     """
+    standard_flag(enskog)  # the name first: a wrong one fails before any work
     p, order = validate(d, M, omega, phi, alpha, alpha0, gstar, order)
-    out = _table(p, order, dgamma, equipartition)
+    out = _table(p, order, dgamma, equipartition, enskog)
     values = _columns(out, p)
     # One pass over the whole table (the iteration count is always finite); per-field
     # column passes cost about a third of the time of order 1 on large arrays.
@@ -116,11 +129,13 @@ class PointLambda:
     omega, M inside the validated window is the caller's invariant. Counts calls.
     """
 
-    def __init__(self, p: Parameters, order: int, dgamma: bool = True, equipartition: bool = False):
+    def __init__(self, p: Parameters, order: int, dgamma: bool = True, equipartition: bool = False,
+                 enskog: str = DEFAULT_ENSKOG):
         self._evaluate = kernels(p.d).evaluate
         self._args = [np.array([float(np.ravel(a)[0])]) for a in p.flat()]
         self._M, self._omega = (self._args[PARAMETERS.index(k)] for k in ("M", "omega"))
         self._flags = (order, bool(dgamma), bool(equipartition))
+        self._standard = standard_flag(enskog)
         self._out = np.empty((1, len(fields(p.d))))
         self._col = fields(p.d).index("Lambda")
         self.calls = 0
@@ -128,7 +143,7 @@ class PointLambda:
     def __call__(self, omega: float, M: float) -> float:
         self._M[0] = M
         self._omega[0] = omega
-        self._evaluate(*self._args, *self._flags, self._out)
+        self._evaluate(*self._args, *self._flags, self._out, self._standard)
         self.calls += 1
         return float(self._out[0, self._col])
 

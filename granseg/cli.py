@@ -1,7 +1,8 @@
 """The ``granseg`` command line, and the theory subcommands.
 
-    granseg coeffs  --d 3 --M 0.125 --omega 2 --phi 0.2 --alpha 0.5 [--alpha0 A] [--order N] [--gstar G|-inf] [--json]
-    granseg phase   [--d 2|3] --phi F --alpha A [--gstar G|-inf] [--order N] [...]   (BNE/RBNE boundary)
+    granseg coeffs  --d 3 --M 0.125 --omega 2 --phi 0.2 --alpha 0.5 [--alpha0 A] [--order N] [--gstar G|-inf]
+                    [--enskog revised|standard] [--json]
+    granseg phase   [--d 2|3] --phi F --alpha A [--gstar G|-inf] [--order N] [--enskog E] [...]   (BNE/RBNE boundary)
     granseg convergence [--out DIR]                                           (Sonine order study)
         here (theory: granseg.chain, granseg.phase_boundary)
     granseg figure  NAME [--out DIR] [--budget fast|paper]
@@ -23,7 +24,7 @@ import sys
 from pathlib import Path
 
 from .dsmc import cli as dsmc_cli
-from .parameters import DEFAULT_ORDER
+from .parameters import DEFAULT_ENSKOG, DEFAULT_ORDER, ENSKOG_LABELS, KINETIC_EQUATIONS
 from .figures import cli as figures_cli
 
 
@@ -32,6 +33,16 @@ def _gstar(text: str) -> float:
         return float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"invalid g* value {text!r} (a number <= 0, or -inf)") from None
+
+
+ENSKOG_HELP = (f"kinetic equation of the intruder-gas pair: {' or '.join(KINETIC_EQUATIONS)} "
+               f"(default {DEFAULT_ENSKOG}: the paper's revised Enskog theory, D* through the chemical "
+               "potential (7.4); standard: chi0 read at the midpoint of the centres, only D* differs)")
+
+
+def _add_enskog(p: argparse.ArgumentParser) -> None:
+    # no argparse choices: granseg.parameters.check_enskog is the one validation
+    p.add_argument("--enskog", default=None, metavar="|".join(KINETIC_EQUATIONS), help=ENSKOG_HELP)
 
 
 ORDER_HELP = (f"Sonine order 1-6 (default {DEFAULT_ORDER}: the lowest converged to 1 %% in Lambda over "
@@ -48,6 +59,7 @@ def _add_physics(p: argparse.ArgumentParser) -> None:
     p.add_argument("--order", type=int, default=DEFAULT_ORDER, help=ORDER_HELP)
     p.add_argument("--no-dgamma", action="store_true", help="drop d gamma/d phi (the criterion of Ref. [G08])")
     p.add_argument("--equipartition", action="store_true", help="impose T0 = T")
+    _add_enskog(p)
 
 
 def _coeffs(args: argparse.Namespace) -> int:
@@ -56,16 +68,20 @@ def _coeffs(args: argparse.Namespace) -> int:
     c, lam = coefficients_and_lambda(
         d=args.d, M=args.M, omega=args.omega, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
         gstar=0.0 if args.gstar is None else args.gstar, order=args.order,
-        dgamma=not args.no_dgamma, equipartition=args.equipartition)
+        dgamma=not args.no_dgamma, equipartition=args.equipartition,
+        enskog=DEFAULT_ENSKOG if args.enskog is None else args.enskog)
     result = c.as_dict()
     if args.gstar is not None:
         result["Lambda"] = float(lam)
     if args.json:
+        if args.enskog is not None:  # echoed when chosen; the default output keeps its keys
+            result["enskog"] = c.enskog
         print(json.dumps(result))
     else:
         default = " (the default: converged to 1 % in Lambda over the paper's figure windows)" \
             if args.order == DEFAULT_ORDER else ""
         print(f"{'Sonine order':>26} = {args.order}{default}")
+        print(f"{'kinetic equation':>26} = {ENSKOG_LABELS[c.enskog]}")
         for k, v in result.items():
             label = k
             if k == "Lambda" and math.isinf(args.gstar):
@@ -109,6 +125,7 @@ def _add_phase(sub) -> None:
     p.add_argument("--order", type=int, default=DEFAULT_ORDER, help=ORDER_HELP)
     p.add_argument("--no-dgamma", action="store_true", help="drop d gamma/d phi (Ref. [G08])")
     p.add_argument("--equipartition", action="store_true", help="impose T0 = T")
+    _add_enskog(p)
     p.add_argument("--out", default=figures_cli.DEFAULT_OUT,
                    help=f"output directory (default ./{figures_cli.DEFAULT_OUT})")
     p.set_defaults(func=_phase)
@@ -120,8 +137,9 @@ def _phase(args: argparse.Namespace) -> int:
 
     pd, png, csv = build_phase(Path(args.out), d=args.d, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
                                gstar=args.gstar, order=args.order, dgamma=not args.no_dgamma,
-                               equipartition=args.equipartition)
-    print(f"{png}\n{csv}\n{pd.describe()}")
+                               equipartition=args.equipartition,
+                               enskog=DEFAULT_ENSKOG if args.enskog is None else args.enskog)
+    print(f"{png}\n{csv}\n{ENSKOG_LABELS[pd.settings['enskog']]}: {pd.describe()}")
     for w in (1.0, 2.0, 3.0, 4.0):
         roots = pd.boundary_at(w)
         print(f"  omega = {w:g}: M on the boundary = {', '.join(f'{m:.8g}' for m in roots) or 'none'}")

@@ -10,7 +10,7 @@ from dataclasses import dataclass, fields as dc_fields
 import numpy as np
 
 from . import chain
-from .parameters import DEFAULT_ORDER
+from .parameters import DEFAULT_ENSKOG, DEFAULT_ORDER
 
 #: Attributes of :class:`TransportCoefficients` (and keys of ``granseg coeffs --json``).
 COEFFICIENT_FIELDS = (
@@ -32,6 +32,9 @@ class TransportCoefficients:
     nu_D_star    momentum-transfer frequency                               (n4)
     D0_star, D_star, DT_star  reduced D0, D, D^T in the requested Sonine order
                  (first: (n2), (5), (n3); second: (a1)-(a3))
+    order        the Sonine order
+    enskog       the kinetic equation: "revised" (the paper's; D* through (7.4)) or
+                 "standard" (chi0 at the midpoint of the centres; only D* differs)
     Scalars for scalar input, numpy arrays of the broadcast shape otherwise.
     """
 
@@ -48,6 +51,7 @@ class TransportCoefficients:
     D_star: np.ndarray | float
     DT_star: np.ndarray | float
     order: int = DEFAULT_ORDER
+    enskog: str = DEFAULT_ENSKOG
 
     def as_dict(self) -> dict[str, float | list]:
         """Plain-Python values (floats or nested lists) keyed by attribute name."""
@@ -59,7 +63,8 @@ def _unwrap(a: np.ndarray):
 
 
 def coefficients(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None, order: int = DEFAULT_ORDER,
-                 *, dgamma: bool = True, equipartition: bool = False) -> TransportCoefficients:
+                 *, dgamma: bool = True, equipartition: bool = False,
+                 enskog: str = DEFAULT_ENSKOG) -> TransportCoefficients:
     """Temperature ratio and diffusion coefficients D0*, D*, D^T* of the intruder.
 
     d: 2 or 3; M = m0/m > 0; omega = sigma0/sigma > 0; phi in [0, 0.64) for spheres, [0, 0.82) for disks;
@@ -67,15 +72,17 @@ def coefficients(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None, 
     (default DEFAULT_ORDER = 4, converged to 1 % in Lambda over the paper's figure windows;
     1 and 2 are the paper's closed forms).
     dgamma=False drops d gamma/d phi from D* (the criterion of the paper's Ref. [G08]);
-    equipartition=True imposes T0 = T. Arrays broadcast against each other.
+    equipartition=True imposes T0 = T. enskog: the kinetic equation, "revised" (the
+    paper's, default) or "standard" (chi0 read at the midpoint of the centres; D* differs
+    for sigma0 != sigma at phi > 0, D0* and D^T* do not). Arrays broadcast against each other.
     """
     return coefficients_and_lambda(d, M, omega, phi, alpha, alpha0, 0.0, order, dgamma=dgamma,
-                                   equipartition=equipartition)[0]
+                                   equipartition=equipartition, enskog=enskog)[0]
 
 
 def thermal_diffusion_factor(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None,
                              gstar=0.0, order: int = DEFAULT_ORDER, *, dgamma: bool = True,
-                             equipartition: bool = False) -> np.ndarray | float:
+                             equipartition: bool = False, enskog: str = DEFAULT_ENSKOG) -> np.ndarray | float:
     """Lambda = [beta D^T* - (p* + g*)(D0* + D*)] / (beta D0*)              (4)
 
     Lambda > 0: the intruder rises relative to the gas (BNE); Lambda < 0: RBNE.
@@ -85,18 +92,19 @@ def thermal_diffusion_factor(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, a
     Other arguments as in :func:`granseg.coefficients`.
     """
     return coefficients_and_lambda(d, M, omega, phi, alpha, alpha0, gstar, order, dgamma=dgamma,
-                                   equipartition=equipartition)[1]
+                                   equipartition=equipartition, enskog=enskog)[1]
 
 
 def coefficients_and_lambda(d: int = 3, M=1.0, omega=1.0, phi=0.0, alpha=1.0, alpha0=None,
                             gstar=0.0, order: int = DEFAULT_ORDER, *, dgamma: bool = True,
-                            equipartition: bool = False) -> tuple[TransportCoefficients, np.ndarray | float]:
+                            equipartition: bool = False,
+                            enskog: str = DEFAULT_ENSKOG) -> tuple[TransportCoefficients, np.ndarray | float]:
     """(coefficients, Lambda) from one pass of the chain; arguments as in
     :func:`thermal_diffusion_factor`."""
     _, v = chain.evaluate(d, M, omega, phi, alpha, alpha0, gstar, order, dgamma=dgamma,
-                          equipartition=equipartition)
-    c = TransportCoefficients(**{f: _unwrap(v[f]) for f in COEFFICIENT_FIELDS}, order=int(order))
+                          equipartition=equipartition, enskog=enskog)
+    c = TransportCoefficients(**{f: _unwrap(v[f]) for f in COEFFICIENT_FIELDS}, order=int(order), enskog=enskog)
     return c, _unwrap(v["Lambda"])
 
 
-assert tuple(f.name for f in dc_fields(TransportCoefficients))[:-1] == COEFFICIENT_FIELDS
+assert tuple(f.name for f in dc_fields(TransportCoefficients))[:-2] == COEFFICIENT_FIELDS

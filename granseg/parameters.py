@@ -76,6 +76,25 @@ def check_dimension(d) -> int:
 DEFAULT_ORDER = 4
 
 
+#: The kinetic equations of the intruder-gas pair, the paper's first (the default):
+#: "revised" Enskog theory (the contact value a functional of the density field; D* carries
+#: phi d(mu0/T)/dphi of (7.4)) and "standard" Enskog theory (chi0 at the midpoint of the
+#: two centres). They differ only in D* (docs/THEORY.md, "Two kinetic equations"); the
+#: run-time twin of derivations.contact_rule.KINETIC_EQUATIONS.
+KINETIC_EQUATIONS = ("revised", "standard")
+DEFAULT_ENSKOG = KINETIC_EQUATIONS[0]
+#: How outputs (CLI, CSV headers, legends) name them.
+ENSKOG_LABELS = {"revised": "revised Enskog (the paper's)", "standard": "standard Enskog (chi0 at the midpoint)"}
+
+
+def check_enskog(enskog) -> str:
+    """The kinetic-equation name, or ValueError naming the parameter and its allowed values."""
+    if not isinstance(enskog, str) or enskog not in KINETIC_EQUATIONS:
+        raise ValueError(f"enskog = {enskog!r} is not a kinetic equation; allowed: "
+                         + ", ".join(f"{e!r}" for e in KINETIC_EQUATIONS) + f" (default {DEFAULT_ENSKOG!r})")
+    return enskog
+
+
 def check_order(order, available: tuple[int, ...]) -> int:
     if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or int(order) not in available:
         raise ValueError(f"order = {order!r} is not implemented; allowed Sonine orders: "

@@ -24,7 +24,7 @@ from scipy.optimize import brentq
 
 from . import chain
 from .chain import PointLambda
-from .parameters import DEFAULT_ORDER, Parameters, prepare
+from .parameters import DEFAULT_ENSKOG, DEFAULT_ORDER, Parameters, prepare
 
 #: Region names by the sign of Lambda.
 LABELS = {1: "BNE", -1: "RBNE"}
@@ -139,7 +139,7 @@ class PhaseDiagram:
     # -- internals ---------------------------------------------------------------
     def _flags(self) -> dict:
         s = self.settings
-        return dict(order=s["order"], dgamma=s["dgamma"], equipartition=s["equipartition"])
+        return dict(order=s["order"], dgamma=s["dgamma"], equipartition=s["equipartition"], enskog=s["enskog"])
 
     def _params_like(self, omega, M) -> Parameters:
         s = self.settings
@@ -150,9 +150,10 @@ class PhaseDiagram:
 MAX_GRID_POINTS = 16_000_000
 
 
-def _grid_Lambda(p: Parameters, *, order: int, dgamma: bool, equipartition: bool) -> np.ndarray:
+def _grid_Lambda(p: Parameters, *, order: int, dgamma: bool, equipartition: bool,
+                 enskog: str = DEFAULT_ENSKOG) -> np.ndarray:
     """Lambda on validated parameters; a non-finite value raises (no NaN leaves the API)."""
-    lam = chain.run(p, order, dgamma=dgamma, equipartition=equipartition)["Lambda"]
+    lam = chain.run(p, order, dgamma=dgamma, equipartition=equipartition, enskog=enskog)["Lambda"]
     bad = ~np.isfinite(lam)
     if np.any(bad):
         i, j = np.argwhere(bad)[0]
@@ -193,7 +194,7 @@ def _check_window(name: str, rng, *, lo_bound: float = 0.0) -> tuple[float, floa
 
 def phase_diagram(d: int = 3, phi: float = 0.1, alpha: float = 0.8, alpha0: float | None = None,
                   gstar: float = 0.0, order: int = DEFAULT_ORDER, *, dgamma: bool = True,
-                  equipartition: bool = False,
+                  equipartition: bool = False, enskog: str = DEFAULT_ENSKOG,
                   omega_range: tuple[float, float] = _DEFAULT_OMEGA_RANGE,
                   M_range: tuple[float, float] = _DEFAULT_M_RANGE,
                   grid: tuple[int, int] = (200, 200), log_M: bool = True,
@@ -201,11 +202,13 @@ def phase_diagram(d: int = 3, phi: float = 0.1, alpha: float = 0.8, alpha0: floa
     """The BNE/RBNE phase diagram Lambda(sigma0/sigma, m0/m) = 0 of criterion (7).
 
     phi, alpha, alpha0 (default alpha), gstar (<= 0, or -inf for |g*| -> infinity) and
-    order/dgamma/equipartition as in :func:`granseg.thermal_diffusion_factor`.
+    order/dgamma/equipartition/enskog (the kinetic equation, "revised" or "standard") as in
+    :func:`granseg.thermal_diffusion_factor`.
     omega_range, M_range: the window; grid = (n_omega, n_M) nodes (>= 3 each), M spaced
     geometrically when log_M. refine=False keeps the linear contour estimates (the
     benchmark's "grid only" variant). Raises ValueError on bad input.
     """
+    chain.standard_flag(enskog)  # validates the name
     w_lo, w_hi = _check_window("omega_range", omega_range)
     m_lo, m_hi = _check_window("M_range", M_range)
     try:
@@ -224,15 +227,15 @@ def phase_diagram(d: int = 3, phi: float = 0.1, alpha: float = 0.8, alpha0: floa
     omega = np.linspace(w_lo, w_hi, n_w)
     M = np.geomspace(m_lo, m_hi, n_m) if log_M else np.linspace(m_lo, m_hi, n_m)
     p, order = chain.validate(d, M[None, :], omega[:, None], phi, alpha, alpha0, gstar, order)
-    lam = _grid_Lambda(p, order=order, dgamma=dgamma, equipartition=equipartition)
+    lam = _grid_Lambda(p, order=order, dgamma=dgamma, equipartition=equipartition, enskog=enskog)
     sign = np.nan_to_num(np.sign(lam), nan=0.0).astype(np.int8)
 
-    point = PointLambda(p, order, dgamma, equipartition)
+    point = PointLambda(p, order, dgamma, equipartition, enskog)
     u = np.log(M) if log_M else M
     branches = tuple(_branches(omega, u, lam, point, log_M, refine))
     settings = dict(d=p.d, phi=float(phi), alpha=float(alpha),
                     alpha0=float(alpha if alpha0 is None else alpha0), gstar=float(gstar),
-                    order=order, dgamma=bool(dgamma), equipartition=bool(equipartition))
+                    order=order, dgamma=bool(dgamma), equipartition=bool(equipartition), enskog=enskog)
     return PhaseDiagram(omega, M, lam, sign, branches, settings, bool(log_M),
                         int(lam.size) + point.calls, point)
 

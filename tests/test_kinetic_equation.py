@@ -171,3 +171,112 @@ def test_consistent_contact_point_known_values():
     if contact0_consistent is not None:
         for ph, w in ((0.1, 2.0), (0.2, 2.0), (0.3, 3.0)):
             assert contact0_consistent(3, ph, w) == pytest.approx(float(cs.subs({phi: ph, omega: w})), abs=1e-12)
+
+
+# --------------------------------------------------------------------------------------
+# The package: granseg.coefficients(..., enskog=...), the emitted kernels, the CLI
+# --------------------------------------------------------------------------------------
+import granseg  # noqa: E402
+from granseg import chain, parameters  # noqa: E402
+from granseg.cli import main as cli_main  # noqa: E402
+
+
+def _state(dim, Mv, w, ph, a, a0):
+    """The state symbols' values at one point from the package chain (gamma, dgamma from
+    the kernels), exact rationals of the floats so that the SymPy solve is exact."""
+    c = granseg.coefficients(dim, Mv, w, ph, a, a0, order=1)
+    mod = chain.kernels(dim)
+    ch, dch, c0, dc0, dm = mod.closures(ph, w)
+    vals = dict(zip(STATE, (Mv, w, ph, a, a0, c.gamma, c.dgamma_dphi, ch, dch, c0, dc0, dm)))
+    return {k: sp.Rational(v) for k, v in vals.items()}
+
+
+@pytest.mark.parametrize("dim, point", [(3, (8.0, 2.0, 0.2, 0.8, 0.8)), (3, (0.25, 3.0, 0.35, 0.6, 0.9)),
+                                        (2, (2.0, 0.5, 0.3, 0.7, 0.7))])
+@pytest.mark.parametrize("N", [1, 2, 3, 4])
+def test_standard_kernels_are_the_derived_equation(dim, point, N):
+    """enskog="standard" (emitted: the slot at X(1/2)) against an independent SymPy solve of
+    the Galerkin problem whose D* source is built from the displaced contact value directly
+    (contact_rule.coefficients_at, (K4)): D0*, D^T*, D* to 1e-11."""
+    at = _state(dim, *point)
+    ref = cr.coefficients_at(N, sp.Integer(dim), at)
+    c = granseg.coefficients(dim, *point, order=N, enskog="standard")
+    for k in ("D0_star", "DT_star", "D_star"):
+        assert getattr(c, k) == pytest.approx(float(ref[k]), rel=1e-11, abs=1e-13)
+
+
+@pytest.mark.parametrize("N", [1, 2, 4, 6])
+def test_revised_is_the_default_bit_for_bit_and_only_D_changes(N):
+    """enskog="revised" is today's route exactly (==, every field); the standard equation
+    changes D* (and Lambda) only: D0*, D^T*, gamma are bit-identical (K3)."""
+    pts = dict(d=3, M=np.geomspace(0.1, 50, 9), omega=np.linspace(0.5, 4, 9), phi=0.3, alpha=0.8)
+    base, lam = granseg.coefficients_and_lambda(**pts, order=N)
+    rev, lam_r = granseg.coefficients_and_lambda(**pts, order=N, enskog="revised")
+    std, lam_s = granseg.coefficients_and_lambda(**pts, order=N, enskog="standard")
+    assert base.as_dict() == rev.as_dict() and np.array_equal(lam, lam_r)
+    assert base.enskog == "revised" and std.enskog == "standard"
+    for k in ("gamma", "D0_star", "DT_star", "nu_D_star"):
+        assert np.array_equal(getattr(std, k), getattr(base, k))
+    off = np.abs(pts["omega"] - 1) > 0.1
+    assert np.all(np.abs(std.D_star - base.D_star)[off] > 1e-6)
+
+
+@pytest.mark.parametrize("dim", [3, 2])
+def test_equal_sizes_same_numbers(dim):
+    """omega = 1: the two equations give the same D*, Lambda (K7) to round-off, at every phi."""
+    ph = np.linspace(0.0, 0.5, 11)
+    a = granseg.coefficients_and_lambda(dim, 3.0, 1.0, ph, 0.7, gstar=-0.5, order=4)
+    b = granseg.coefficients_and_lambda(dim, 3.0, 1.0, ph, 0.7, gstar=-0.5, order=4, enskog="standard")
+    assert np.allclose(b[0].D_star, a[0].D_star, rtol=1e-13, atol=1e-15)
+    assert np.allclose(b[1], a[1], rtol=1e-12, atol=1e-14)
+
+
+@pytest.mark.parametrize("dim", [3, 2])
+def test_emitted_contact_kernels(dim):
+    """transfer_standard = contact_transfer(c = 1/2); consistent_contact = the closed form (K8);
+    X(c*) = the revised slot."""
+    mod = chain.kernels(dim)
+    cs = cr.consistent_contact_closed(dim)
+    for ph, w in ((0.1, 2.0), (0.3, 3.0), (0.45, 0.6)):
+        _, _, c0, dc0, dm = mod.closures(ph, w)
+        assert mod.transfer_standard(ph, w, c0, dc0) == pytest.approx(mod.contact_transfer(ph, w, c0, dc0, 0.5), rel=1e-15)
+        c_star = mod.consistent_contact(ph, w, c0, dc0, dm)
+        assert c_star == pytest.approx(float(cs.subs({phi: ph, omega: w})), rel=1e-13)
+        assert mod.contact_transfer(ph, w, c0, dc0, c_star) == pytest.approx(dm, rel=1e-13)
+
+
+def test_kinetic_equation_names_agree():
+    """The run-time names are the derivations' (the package may not import SymPy)."""
+    assert parameters.KINETIC_EQUATIONS == cr.KINETIC_EQUATIONS
+    for dim in parameters.DIMENSIONS:
+        assert chain.kernels(dim).KINETIC_EQUATIONS == cr.KINETIC_EQUATIONS
+    assert parameters.DEFAULT_ENSKOG == "revised"
+
+
+@pytest.mark.parametrize("bad", ["midpoint", "Revised", None, 1])
+def test_bad_enskog_names_the_parameter(bad):
+    for call in (lambda: granseg.coefficients(3, 2.0, 2.0, 0.1, 0.8, enskog=bad),
+                 lambda: granseg.thermal_diffusion_factor(3, 2.0, 2.0, 0.1, 0.8, enskog=bad),
+                 lambda: granseg.phase_diagram(3, 0.1, 0.8, enskog=bad, grid=(5, 5))):
+        with pytest.raises(ValueError, match=r"enskog = .*allowed: 'revised', 'standard'"):
+            call()
+
+
+def test_cli_enskog(capsys, tmp_path):
+    """coeffs and phase take --enskog and say which equation; a bad name is one line, exit 2."""
+    args = ["coeffs", "--M", "8", "--omega", "2", "--phi", "0.2", "--alpha", "0.8", "--gstar", "0"]
+    assert cli_main(args + ["--json", "--enskog", "standard"]) == 0
+    import json
+    data = json.loads(capsys.readouterr().out)
+    assert data["enskog"] == "standard"
+    ref = granseg.coefficients_and_lambda(3, 8.0, 2.0, 0.2, 0.8, enskog="standard")
+    assert data["D_star"] == ref[0].D_star and data["Lambda"] == ref[1]
+    assert cli_main(args) == 0
+    assert "revised Enskog" in capsys.readouterr().out
+    assert cli_main(args + ["--enskog", "mid"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "enskog" in err[0] and "Traceback" not in err[0]
+    assert cli_main(["phase", "--phi", "0.3", "--alpha", "0.8", "--enskog", "standard", "--out", str(tmp_path)]) == 0
+    assert "standard Enskog" in capsys.readouterr().out
+    (csv,) = tmp_path.glob("phase_*_standard.csv")
+    assert "# kinetic equation: standard Enskog" in csv.read_text()

@@ -159,10 +159,10 @@ def emit(name: str, args, outputs: dict[str, sp.Expr], doc: str, reciprocal: boo
 
 def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
     """All kernels for one dimension, and the Sonine orders and sources they came from."""
-    from derivations import closures, cooling_rates, equation_of_state, first_sonine
+    from derivations import closures, contact_rule, cooling_rates, equation_of_state, first_sonine
     from derivations import temperature_ratio, thermal_diffusion_factor as tdf
     from derivations.symbols import (
-        M, STATE, alpha, alpha0, chi, chi0, dchi, dchi0, gamma, omega, phi,
+        M, STATE, alpha, alpha0, chi, chi0, contact, dchi, dchi0, dmu0, gamma, omega, phi,
     )
 
     cl = closures.CLOSURES[d]
@@ -174,6 +174,14 @@ def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
             "chi": cl.chi, "dchi": cl.dchi, "chi0": cl.chi0, "dchi0": cl.dchi0,
             "dmu0": cl.dmu0 if cl.dmu0 is not None else sp.Float(0.0),
         }, f"(chi, dchi/dphi, chi0, dchi0/dphi, phi d(mu0/T)/dphi): {cl.name}. (7.2)-(7.4)"),
+        # the standard Enskog equation's value of the slot dmu0 (contact_rule, K6-K7)
+        emit("transfer_standard", [phi, omega, chi0, dchi0], {str(dmu0): contact_rule.standard_transfer(d)},
+             "X(1/2) = 2^d phi ((1+omega)/2)^d (chi0 + phi dchi0/2): the grad-n transfer coefficient "
+             "of the standard Enskog equation (chi0 at the midpoint), in the slot of phi d(mu0/T)/dphi. (K6)"),
+        emit("contact_transfer", [phi, omega, chi0, dchi0, contact], {"X": contact_rule.transfer_coefficient(contact, d)},
+             "X(c): the grad-n transfer coefficient with chi0 read at the fraction c of sigma12 from the intruder. (K6)"),
+        emit("consistent_contact", [phi, omega, chi0, dchi0, dmu0], {"c_star": contact_rule.consistent_contact(d)},
+             "c* with X(c*) = phi d(mu0/T)/dphi: the contact point of the revised equation. (K8)"),
         emit("gamma_min", [M, alpha0], {"g": temperature_ratio.gamma_min()},
              "Lower end of the bracket of gamma: the zero of the bracket of (n6)."),
         emit("residual", [gamma, M, omega, alpha, alpha0, chi, chi0],
@@ -211,7 +219,7 @@ def dimension_functions(d: int) -> tuple[list[Function], list[int], list[str]]:
 
 def dimension_sources(dim: int) -> list[str]:
     """The derivation files (and stored tables) the module for dimension ``dim`` is made from."""
-    sources = ["derivations/closures.py", "derivations/equation_of_state.py",
+    sources = ["derivations/closures.py", "derivations/contact_rule.py", "derivations/equation_of_state.py",
                "derivations/cooling_rates.py", "derivations/temperature_ratio.py",
                "derivations/first_sonine.py", "derivations/thermal_diffusion_factor.py"]
     for entry in SONINE_ORDERS.values():
@@ -331,9 +339,11 @@ def digest(paths: list[str]) -> str:
 def render_all() -> dict[Path, str]:
     """{path: source} for every generated module."""
     from derivations.closures import CLOSURES
-    from derivations.symbols import PARAMETERS
+    from derivations.contact_rule import KINETIC_EQUATIONS
+    from derivations.symbols import PARAMETERS, dmu0
 
     parameters = tuple(map(str, PARAMETERS))
+    slot = str(dmu0)
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), keep_trailing_newline=True,
                              undefined=jinja2.StrictUndefined)
     template = env.get_template("dimension_module.py.j2")
@@ -345,12 +355,14 @@ def render_all() -> dict[Path, str]:
             raise RuntimeError("residual must take gamma first: solve_gamma passes its iterate there")
         if k["gamma_cubic"].args != k["residual"].args[1:] or k["gamma_cubic"].args[0] != "M":
             raise RuntimeError("gamma_cubic must take residual's arguments after gamma, M first (gamma = s**2 - M)")
+        if k["transfer_standard"].outputs != [slot] or slot not in k["closures"].outputs:
+            raise RuntimeError("transfer_standard must write the closures' slot dmu0 that feeds the transport")
         out[GENERATED / f"kernels_d{d}.py"] = template.render(
             d=d, closure_name=CLOSURES[d].name, functions=fns, k=k, parameters=parameters,
             gamma_args=k["residual"].args[1:], orders=orders,
             sources=sources, digest=digest(sources), fields=FIELDS, block=BLOCK, block_options=BLOCK_OPTIONS,
             galerkin=[n for n, e in SONINE_ORDERS.items() if e.galerkin],
-            has_mu0=CLOSURES[d].mu0_excess is not None,
+            has_mu0=CLOSURES[d].mu0_excess is not None, kinetic_equations=KINETIC_EQUATIONS,
         )
     return out
 

@@ -7,7 +7,8 @@
 Figure labels are the paper's: ``fign1``, ``fign2`` (temperature ratio), ``mu2``, ``mu15``
 (D0 vs DSMC), ``fig2`` (dilute Lambda), ``fig2-dsmc`` (fig2's Lambda measured by the slab
 DSMC, beyond the paper), ``fig3``-``fig6`` (BNE/RBNE phase diagrams), ``fig3-dsmc`` (fig3 with
-the sign of Lambda measured by the Enskog slab DSMC, beyond the paper).
+the sign of Lambda measured by the Enskog slab DSMC, beyond the paper), ``fig34-enskog`` (the
+fig3/fig4 boundaries under the revised and the standard Enskog equation, beyond the paper).
 A series that was not computed (the DSMC symbols when a caller skips the simulation) is
 named as missing on the plot, in the CSV header and in the result's status ("partial").
 """
@@ -17,7 +18,7 @@ import time
 from pathlib import Path
 from typing import Callable
 
-from . import convergence, diffusion, dilute_lambda, enskog_fig3, phase, slab_lambda, temperature
+from . import convergence, diffusion, dilute_lambda, enskog_fig3, enskog_phase, phase, slab_lambda, temperature
 from ._common import FigureResult
 from .dsmc_points import check_budget
 
@@ -37,6 +38,8 @@ REGISTRY: dict[str, tuple[Callable[..., FigureResult], str]] = {
     "fig5": (phase.build_fig5, "phase diagram phi = 0.2, |g*| -> inf, alpha = 0.9"),
     "fig6": (phase.build_fig6, "phase diagrams phi = 0.1, g* = 0, alpha = 0.5, 0.9, and T0 = T"),
     # beyond the paper
+    "fig34-enskog": (enskog_phase.build_fig34_enskog,
+                     "fig3/fig4 boundaries, phi = 0.1, 0.3, 0.5, under the revised and the standard Enskog equation"),
     "convergence": (convergence.build_convergence, "D0*, D*, D^T*, Lambda vs Sonine order N; fig3 boundary per N; cost"),
 }
 NAMES = tuple(REGISTRY)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..parameters import DEFAULT_ORDER
+from ..parameters import DEFAULT_ENSKOG, DEFAULT_ORDER, ENSKOG_LABELS
 from ..phase_boundary import PhaseDiagram, phase_diagram
 from ._common import (SONINE1, SONINE1_NO_DGAMMA, SONINE2, FigureResult, agg_figure, finish,
                       note_missing, save_png, write_csv)
@@ -129,8 +129,10 @@ _REFINED_NOTE = "refined: 1 = brentq in M at fixed omega (|dM| <= 1e-9), 2 = in 
 
 
 def _header(name: str, params: dict, dias: dict[str, PhaseDiagram], d: int = 3) -> list[str]:
+    equations = sorted({pd.settings["enskog"] for pd in dias.values()}) or [DEFAULT_ENSKOG]
     lines = [f"figure {name}: Lambda = 0 boundaries in the (omega = sigma0/sigma, M = m0/m) plane; "
              f"d={d}, alpha0=alpha, " + ", ".join(f"{k}={v:g}" for k, v in params.items()),
+             "kinetic equation: " + "; ".join(ENSKOG_LABELS[e] for e in equations),
              "columns: series, branch, omega, M, refined, above (region label just above the branch)",
              _REFINED_NOTE]
     lines += [f"{n}: {pd.describe()}; region fractions {pd.region_fractions()}" for n, pd in dias.items()]
@@ -185,19 +187,23 @@ def build_fig6(out, budget="fast", progress=None):
 
 def build_phase(out: Path, *, phi: float, alpha: float, alpha0=None, gstar: float = 0.0,
                 order: int = DEFAULT_ORDER, dgamma: bool = True, equipartition: bool = False,
-                grid=GRID, d: int = 3) -> tuple[PhaseDiagram, Path, Path]:
-    """``granseg phase``: one diagram, PNG + CSV named by its parameters (d = 2: "_d2" in the name)."""
+                grid=GRID, d: int = 3, enskog: str = DEFAULT_ENSKOG) -> tuple[PhaseDiagram, Path, Path]:
+    """``granseg phase``: one diagram, PNG + CSV named by its parameters (d = 2: "_d2" in the
+    name; the standard Enskog equation: "_standard")."""
     pd = phase_diagram(d, phi, alpha, alpha0, gstar, order, dgamma=dgamma, equipartition=equipartition,
-                       omega_range=OMEGA_RANGE, M_range=M_RANGE, grid=grid)
+                       enskog=enskog, omega_range=OMEGA_RANGE, M_range=M_RANGE, grid=grid)
     s = pd.settings
     g = "-inf" if math.isinf(s["gstar"]) else f"{s['gstar']:g}"
     stem = (f"phase{'' if d == 3 else f'_d{d}'}_phi{s['phi']:g}_alpha{s['alpha']:g}_alpha0{s['alpha0']:g}_g{g}_order{order}"
-            f"{'' if dgamma else '_nodgamma'}{'_equipartition' if equipartition else ''}")
+            f"{'' if dgamma else '_nodgamma'}{'_equipartition' if equipartition else ''}"
+            f"{'' if enskog == DEFAULT_ENSKOG else f'_{enskog}'}")
     label = {1: SONINE1, 2: SONINE2}.get(order, f"Sonine {order}")
     if not dgamma:
         label += ", d gamma/d phi = 0"
     if equipartition:
         label += ", T0 = T"
+    if enskog != DEFAULT_ENSKOG:
+        label += f", {ENSKOG_LABELS[enskog]}"
     dias = {label: pd}
     fig, (ax,) = agg_figure(width=5.4, height=4.9)
     plot(ax, dias)
