@@ -120,3 +120,18 @@ def test_paper_fig4_claim_sonine_gap_shrinks_with_density_under_both(sonine, e):
         gap = {ph: abs(sonine[ph, e, 1].boundary_at(w)[0] / sonine[ph, e, 2].boundary_at(w)[0] - 1)
                for ph in (0.1, 0.5)}
         assert gap[0.5] < gap[0.1]
+
+
+# regression guard of the theory values F25 sets beside the stored Enskog slab runs (sigma0/sigma = 2,
+# alpha = alpha0 = 0.8, g* = 0, Sonine 6, at each run's bulk phi): (M, phi_bulk): (revised, standard)
+STORED_POINTS = {(1.0, 0.09976573374613003): (-0.7290, -0.5672), (2.5, 0.09933270092879258): (0.4856, 0.6224),
+                 (3.5, 0.09953242455242967): (0.6663, 0.7862), (6.0, 0.09981214705882353): (0.6465, 0.7299)}
+
+
+@pytest.mark.parametrize("point", list(STORED_POINTS), ids=str)
+def test_regression_guard_lambda_at_the_stored_slab_points(point):
+    from granseg import thermal_diffusion_factor
+
+    (Mv, ph), want = point, STORED_POINTS[point]
+    got = [thermal_diffusion_factor(3, Mv, 2.0, ph, 0.8, order=6, enskog=e) for e in ("revised", "standard")]
+    assert got == pytest.approx(want, abs=1e-4)
