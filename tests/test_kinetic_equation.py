@@ -161,6 +161,9 @@ def test_consistent_contact_point_known_values():
     c2 = float(cs.subs({phi: 0.1, omega: 2}))
     assert c2 == pytest.approx(0.69578, abs=1e-5)
     assert sp.simplify(sp.limit(cs, phi, 0) - 2 * omega**2 * (2 * omega + 3) / ((1 + omega) ** 2 * (4 * omega + 1))) == 0
+    # near the geometric point of contact sigma0/(2 sigma12) = omega/(1 + omega), not the midpoint:
+    near = sp.limit(cs, phi, 0) - omega / (1 + omega)
+    assert sp.simplify(near - omega * (omega - 1) / ((1 + omega) ** 2 * (4 * omega + 1))) == 0
     try:
         from granseg.dsmc.enskog_slab import contact0_consistent
     except ImportError:
