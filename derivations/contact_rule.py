@@ -59,7 +59,7 @@ import sympy as sp
 from . import collision_integrals as ci
 from . import higher_sonine as hs
 from .closures import CLOSURES
-from .symbols import chi0, contact, d, dchi0, dmu0, omega, phi
+from .symbols import chi0, contact, d, dchi0, dmu0, phi
 
 #: The standard Enskog theory's contact fraction: the midpoint of the two centres.
 STANDARD_CONTACT = sp.Rational(1, 2)

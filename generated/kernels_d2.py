@@ -2,7 +2,7 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/contact_rule.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py, derivations/higher_sonine.py, derivations/tables/moments_d2.json
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 816283fe153d9e695788d8c632425eaba50f877d9f43329ad18cf3ad4a36c6b6
+# sources-sha256: 886bb6a31d67d0bf278d33cfaf827e847858f871f6814adcfcbd1d404bb78254
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 2 (hard disks: Henderson chi, Jenkins-Mancini chi0 and mu0 (virial route)).
 

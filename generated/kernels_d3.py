@@ -2,7 +2,7 @@
 # Emitted by tools/regenerate.py from the SymPy derivations
 #   derivations/closures.py, derivations/contact_rule.py, derivations/equation_of_state.py, derivations/cooling_rates.py, derivations/temperature_ratio.py, derivations/first_sonine.py, derivations/thermal_diffusion_factor.py, derivations/second_sonine.py, derivations/collision_integrals.py, derivations/higher_sonine.py, derivations/tables/moments_d3.json
 # through the template tools/templates/dimension_module.py.j2.
-# sources-sha256: 0d2fb384d3521dcf6abb5e2ec6d81671a586f1b3752fa54c203f341abbe4387a
+# sources-sha256: d919307b27d9209ad2d2f542bb15a430fb02a3f4e408d6f15c82fcbfe3ffbb22
 # Regenerate with:  python -m tools.regenerate
 """Numeric kernels for d = 3 (hard spheres: Carnahan-Starling (7.2), BMCSL (7.3), (7.4)).
 

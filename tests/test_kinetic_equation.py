@@ -2,7 +2,7 @@
 Enskog equation (chi0 read at the midpoint of the centres) and the revised one (the
 paper's, through the chemical potential (7.4)). Each test names the source of its reference.
 """
-import math
+import json
 
 import numpy as np
 import pytest
@@ -11,9 +11,11 @@ from scipy.optimize import brentq
 
 from derivations import closures, contact_rule as cr, first_sonine, higher_sonine as hs
 from derivations import second_sonine as ss
-from derivations.symbols import (
-    M, STATE, alpha, alpha0, chi, chi0, contact, d, dchi, dchi0, dgamma, dmu0, gamma, omega, phi,
-)
+from derivations.symbols import M, STATE, alpha0, chi0, contact, d, dchi0, dmu0, gamma, omega, phi
+
+import granseg
+from granseg import chain, parameters
+from granseg.cli import main as cli_main
 
 D3, D2 = sp.Integer(3), sp.Integer(2)
 
@@ -179,9 +181,6 @@ def test_consistent_contact_point_known_values():
 # --------------------------------------------------------------------------------------
 # The package: granseg.coefficients(..., enskog=...), the emitted kernels, the CLI
 # --------------------------------------------------------------------------------------
-import granseg  # noqa: E402
-from granseg import chain, parameters  # noqa: E402
-from granseg.cli import main as cli_main  # noqa: E402
 
 
 def _state(dim, Mv, w, ph, a, a0):
@@ -269,7 +268,6 @@ def test_cli_enskog(capsys, tmp_path):
     """coeffs and phase take --enskog and say which equation; a bad name is one line, exit 2."""
     args = ["coeffs", "--M", "8", "--omega", "2", "--phi", "0.2", "--alpha", "0.8", "--gstar", "0"]
     assert cli_main(args + ["--json", "--enskog", "standard"]) == 0
-    import json
     data = json.loads(capsys.readouterr().out)
     assert data["enskog"] == "standard"
     ref = granseg.coefficients_and_lambda(3, 8.0, 2.0, 0.2, 0.8, enskog="standard")
