@@ -19,3 +19,79 @@ def test_sweep_on_local_dask_cluster_matches_serial_run():
     assert [r.scene["system"]["M"] for r in remote] == [0.5, 2.0]
     assert [r.gamma for r in remote] == [r.gamma for r in serial]  # same seeds, same numbers
     assert remote[0].gamma < 1 < remote[1].gamma  # the heavier species is hotter
+
+
+# ---------------------------------------------------------------------------- Campaign
+
+import json  # noqa: E402
+
+from granseg.dsmc import campaign as cmp  # noqa: E402
+
+TINY = {"name": "tiny_point", "system": {"d": 3, "M": 2.0, "omega": 2.0, "phi": 0.2,
+                                         "alpha": 0.8},
+        "observables": {"D0": False},
+        "budget": {"particles": 400, "intruders": 400, "duration": 0.5,
+                   "equilibration": 0.25, "seed": 3}}
+
+
+def _tiny_campaign(scenes):
+    return cmp.Campaign("tiny", "a test campaign", scenes,
+                        lambda sc, r: {"seed": sc["budget"]["seed"], "gamma": r.gamma},
+                        columns=("seed", "gamma"), log=lambda s: None)
+
+
+def test_campaign_reuses_an_unchanged_scene_and_reruns_a_changed_one(tmp_path, monkeypatch):
+    calls = []
+    real = cmp.simulate
+    monkeypatch.setattr(cmp, "simulate", lambda sc, **kw: calls.append(sc.name) or real(sc, **kw))
+    first = _tiny_campaign([TINY]).run(tmp_path / "data", tmp_path / "runs")
+    assert calls == ["tiny_point"] and first[0]["digest"] == cmp.digest(TINY)
+    again = _tiny_campaign([TINY]).run(tmp_path / "data", tmp_path / "runs")
+    assert calls == ["tiny_point"] and again == first  # same digest: the stored row
+    changed = cmp.vary(TINY, {"budget": {"seed": 4}})
+    assert cmp.digest(changed) != cmp.digest(TINY)
+    both = _tiny_campaign([changed]).run(tmp_path / "data", tmp_path / "runs")
+    assert calls == ["tiny_point", "tiny_point"]  # a changed scene runs again
+    assert [r["seed"] for r in both] == [3, 4]  # the other scene's row is kept
+    assert both[0]["gamma"] != both[1]["gamma"]
+    # a finished run is reused from its directory (a new store; the same name, so the run
+    # directory now holds the changed scene's run, and the first scene's is gone)
+    again = _tiny_campaign([TINY, changed]).run(tmp_path / "data2", tmp_path / "runs",
+                                                collect=True)
+    assert len(calls) == 2 and [r["gamma"] for r in again] == [both[1]["gamma"]]
+
+
+def test_digest_ignores_the_description_only():
+    assert cmp.digest({**TINY, "description": "other words"}) == cmp.digest(TINY)
+    assert cmp.digest(cmp.vary(TINY, {"system": {"alpha": 0.7}})) != cmp.digest(TINY)
+    # a default written out is the same validated scene
+    assert cmp.digest(cmp.vary(TINY, {"effects": {}})) == cmp.digest(TINY)
+
+
+def test_store_has_one_schema_and_writes_csv_and_json_together(tmp_path):
+    store = cmp.Store(tmp_path / "t", ("seed", "gamma"))
+    store.write("words", {"abc": TINY}, [{"seed": 3, "gamma": 1.5, "digest": "abc"}])
+    data = json.loads((tmp_path / "t.json").read_text())
+    assert set(data) == {"description", "scenes", "points"}
+    assert data["scenes"]["abc"] == TINY and data["points"][0]["digest"] == "abc"
+    assert (tmp_path / "t.csv").read_text().splitlines() == ["seed,gamma", "3,1.5"]
+
+
+def test_store_leaves_no_partial_file_when_writing_fails(tmp_path):
+    def cell(x):
+        if x == "boom":
+            raise RuntimeError("failed while writing")
+        return x
+
+    store = cmp.Store(tmp_path / "t", ("seed",), cell)
+    store.write("old", {}, [{"seed": 1}])
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    with pytest.raises(RuntimeError):
+        store.write("new", {}, [{"seed": 2}, {"seed": "boom"}])
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before  # no .tmp left
+
+
+def test_vary_updates_sections_and_leaves_the_base_alone():
+    out = cmp.vary(TINY, {"name": "x", "budget": {"seed": 5}})
+    assert out["budget"] == {**TINY["budget"], "seed": 5} and out["name"] == "x"
+    assert TINY["budget"]["seed"] == 3

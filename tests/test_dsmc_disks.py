@@ -47,7 +47,8 @@ def test_sonine_allowance_holds_for_the_sphere_data():
 
 
 def test_disk_points_cover_the_design_and_carry_their_scenes():
-    from tools.dsmc_disk_points import ALPHAS, MASSES, PHIS, scene_for
+    from granseg.campaigns.disk_points import ALPHAS, MASSES, PHIS, scene_for
+    from granseg.dsmc.campaign import digest
 
     rows = _rows("dsmc_disk_points")
     meta = json.loads((resources.files("granseg") / "data" / "dsmc_disk_points.json").read_text())
@@ -55,7 +56,7 @@ def test_disk_points_cover_the_design_and_carry_their_scenes():
         {(p, m, a) for p in PHIS for m in MASSES for a in ALPHAS}
     for r in rows:
         sc = scene_for(r["phi"], r["M"], r["alpha"], int(r["seed"]))
-        assert meta["scenes"][sc["name"]] == sc
+        assert meta["scenes"][digest(sc)] == sc
         assert r["d"] == 2 and r["omega"] == OMEGA and r["alpha0"] == r["alpha"]
 
 

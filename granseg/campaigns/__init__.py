@@ -1,0 +1,13 @@
+"""The campaigns that make granseg/data/: each module holds one campaign's scenes (a base
+scene and its variations, as data), the row of one run and the table's columns, and
+returns a granseg.dsmc.campaign.Campaign; the tools in tools/ are their command lines.
+
+    homogeneous   paper_points (fig n2, mu2, mu15), disk_points (d = 2)
+    slab          slab_fig2 (fig2, and its gravity series), enskog_fig3 (fig3),
+                  slab_checks (the slab's checks 3, 5, 6)
+    combined      slab_diffusion, enskog_diffusion (D*, D^T* from Lambda(g*) and D0*),
+                  enskog_fourier (the Enskog slab's conductivity, variant by variant)
+
+Figures read the stored data (granseg.dsmc.campaign.load_points) and take the scenes of
+their live "fast" budget from here.
+"""
