@@ -285,7 +285,7 @@ def compare(rows: list[dict[str, Any]]) -> None:
 # ---------------------------------------------------------------------------- slab
 #: The slab ladder for Lambda (phi = 0 only: the dilute slab): (gas particles = intruders,
 #: production duration in 1/nu), x4 in production cost per rung, on the geometry and
-#: equilibration of the fig2 slab runs (granseg.figures.slab_lambda).
+#: equilibration of the fig2 slab runs (granseg.campaigns.slab_fig2).
 SLAB_RUNGS = ((1500, 25.0), (3000, 50.0), (6000, 100.0))
 
 
@@ -294,7 +294,7 @@ def slab_scene(point: dict[str, Any], particles: int, duration: float, name: str
     (phi > 0 needs the Enskog slab; g* != 0 is set by a field, not by the point)."""
     if point["phi"] != 0.0 or point["gstar"] != 0.0 or point["d"] != 3:
         return None
-    from .figures.slab_lambda import scene_for
+    from .campaigns.slab_fig2 import scene_for
 
     a0 = point["alpha"] if point["alpha0"] is None else point["alpha0"]
     sc = scene_for(point["omega"], point["alpha"], a0, 0.0, "fast", 500 + particles // 100)

@@ -340,7 +340,7 @@ def main(argv=None) -> int:
         print(f"{'homogeneous kernel, dilute, omega = 1.6, M = omega^3':55s} {h:14.3g}")
         print(f"{'slab kernel, same point (dt = 0.025/nu, 250 cells)':55s} {sl:14.3g} "
               f"{'':13s} {sl / h:7.2f} (slab / homogeneous)")
-        from granseg.figures.enskog_fig3 import scene_for as enskog_scene
+        from granseg.campaigns.enskog_fig3 import scene_for as enskog_scene
         dense = {"system": {"d": 3, "M": 2.5, "omega": 2.0, "phi": 0.1, "alpha": 0.8},
                  "budget": {"particles": args.particles, "intruders": args.particles}}
         hd = kernel_rate(dense, args.seconds)

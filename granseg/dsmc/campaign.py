@@ -288,6 +288,10 @@ class Campaign:
         return points
 
     def _write(self, store: Store, rows: dict[str, dict], scenes: dict[str, Any]) -> list[dict]:
+        now = store.load()  # rows another process stored meanwhile are kept
+        rows.update({r["digest"]: r for r in now["points"]
+                     if "digest" in r and r["digest"] not in rows})
+        scenes.update({d: s for d, s in now["scenes"].items() if d not in scenes})
         runs = list(rows.values())
         if self.arrange is not None:
             runs = self.arrange(runs)

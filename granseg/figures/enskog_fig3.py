@@ -11,106 +11,12 @@ four points where the two Sonine orders disagree in sign, re-run with few partic
 from __future__ import annotations
 
 import csv
-import json
-import math
 from importlib import resources
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
-from .. import thermal_diffusion_factor
-
-#: (sigma0/sigma, m0/m) of the experiment: on each side of the first and second boundaries.
-POINTS = ((2.0, 2.5), (2.0, 3.5), (3.0, 5.0), (3.0, 10.0),
-          (2.0, 1.0), (2.0, 6.0), (3.0, 1.5), (3.0, 20.0))
-PHI, ALPHA = 0.1, 0.8
-#: Per-budget run sizes of one point.
-BUDGETS = {
-    "long": {"particles": 6000, "intruders": 6000, "equilibration": 100.0,
-             "duration": 80.0, "batches": 32},
-    # the heavier points' intruder profiles relax over ~100-200/nu (their runs with the
-    # "long" budget drifted through the production): 260/nu of equilibration
-    "long_relax": {"particles": 6000, "intruders": 6000, "equilibration": 260.0,
-                   "duration": 80.0, "batches": 32},
-    # errors valid for the profile's slowest mode (docs/FINDINGS.md F24: tau_mode ~ 106/nu in
-    # this slab): 1700/nu of production holds 8 independent blocks of 2 tau_mode; the
-    # intruders restart at 200/nu, ~2 tau_mode before production
-    "long_blocks": {"particles": 6000, "intruders": 6000, "equilibration": 400.0,
-                    "duration": 1700.0, "batches": 170},
-    "fast": {"particles": 3000, "intruders": 3000, "equilibration": 60.0,
-             "duration": 40.0, "batches": 16},
-}
-#: long_blocks re-runs points of the other budgets: its own seeds make it an independent replica
-SEED_BASE = {"long_blocks": 9200}
-COLUMNS = ("omega", "M", "phi_bulk", "Lambda", "Lambda_err", "status", "Lambda_first",
-           "Lambda_first_err", "Lambda_last", "Lambda_last_err", "curvature", "curvature_err",
-           "Lambda_sonine1", "Lambda_sonine2", "gamma", "gamma_err", "gamma_theory", "dlnT",
-           "lambda_grad_max", "bulk_lo", "bulk_hi", "nu_coll_gas", "nu_coll_intruder", "seed",
-           "wall_time", "Lambda_blocks", "error_flag")
-
-
-def theory(omega: float, M: float, order: int, phi: float = PHI) -> float:
-    return float(thermal_diffusion_factor(d=3, M=M, omega=omega, phi=phi, alpha=ALPHA,
-                                          gstar=0.0, order=order))
-
-
-def scene_for(omega: float, M: float, budget: str, index: int) -> dict[str, Any]:
-    """One fig3 point in the Enskog slab (L = 30 lambda_ref = 39 Enskog mean free paths at
-    the mean density, 120 cells of lambda_E/3, walls 0.65/0.4, dt = 0.13 mean free times)."""
-    guess = round(0.5 * (theory(omega, M, 1) + theory(omega, M, 2)), 4)
-    return {
-        "name": f"enskog_fig3_w{omega:g}_M{M:g}_{budget}",
-        "description": "d=3, phi=0.1, alpha=alpha0=0.8, g*=0: Lambda (1) in an Enskog slab "
-                       "with local energy balance",
-        "system": {"d": 3, "M": M, "omega": omega, "phi": PHI, "alpha": ALPHA},
-        "effects": {"thermostat": True, "dense": True},
-        "observables": {"gamma": True},
-        "geometry": {"kind": "slab", "length": 30.0, "cells": 120, "bulk_margin": 4.0,
-                     "intruder_margin": 3.0, "intruder_start_lambda": guess},
-        "walls": {"T_bottom": 0.65, "T_top": 0.4},
-        "field": {"g": 0.0},
-        "budget": {"dt": 0.02, "sample_every": 0.2, "seed": SEED_BASE.get(budget, 9100) + index,
-                   "checkpoint_every": 60.0, **BUDGETS[budget]},
-    }
-
-
-def _num(x: Any) -> float:
-    return math.nan if x is None else float(x)
-
-
-def row_of(sc: dict, r) -> dict[str, Any]:
-    sy = sc["system"]
-    return {"omega": sy["omega"], "M": sy["M"], "phi_bulk": r.phi_bulk,
-            "Lambda": _num(r.Lambda), "Lambda_err": _num(r.Lambda_err),
-            "status": r.Lambda_status, "Lambda_first": _num(r.Lambda_first),
-            "Lambda_first_err": _num(r.Lambda_first_err), "Lambda_last": _num(r.Lambda_last),
-            "Lambda_last_err": _num(r.Lambda_last_err), "curvature": _num(r.curvature),
-            "curvature_err": _num(r.curvature_err),
-            "Lambda_sonine1": r.Lambda_theory.get("1"), "Lambda_sonine2": r.Lambda_theory.get("2"),
-            "gamma": r.gamma, "gamma_err": r.gamma_err, "gamma_theory": r.gamma_theory,
-            "dlnT": r.dlnT, "lambda_grad_max": r.lambda_grad_max, "bulk_lo": r.bulk[0],
-            "bulk_hi": r.bulk[1], "nu_coll_gas": r.nu_coll_gas,
-            "nu_coll_intruder": r.nu_coll_intruder, "seed": sc["budget"]["seed"],
-            "wall_time": r.wall_time, "Lambda_blocks": _num(r.Lambda_blocks),
-            "error_flag": r.Lambda_error_flag,
-            "Lambda_trace": list(r.Lambda_trace)}  # per batch: errors can be recomputed
-
-
-def write_rows(rows: list[dict], scenes: list[dict], data: Path) -> None:
-    """granseg/data/enskog_fig3.{csv,json} (atomically): the points with their scenes."""
-    data.mkdir(parents=True, exist_ok=True)
-    tmp = data / "enskog_fig3.csv.tmp"
-    with open(tmp, "w", newline="") as fh:
-        w = csv.DictWriter(fh, COLUMNS)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: ("" if r.get(k) is None else r[k]) for k in COLUMNS})
-    tmp.replace(data / "enskog_fig3.csv")
-    tmp = data / "enskog_fig3.json.tmp"
-    tmp.write_text(json.dumps({"points": rows, "scenes": scenes}, indent=1, sort_keys=True,
-                              default=float))
-    tmp.replace(data / "enskog_fig3.json")
+from ..campaigns.enskog_fig3 import POINTS, row, scene_for
 
 
 def stored_points() -> list[dict]:
@@ -141,13 +47,14 @@ FAST_POINTS = POINTS[:4]
 
 
 def fast_points(progress=None) -> list[dict]:
-    """Run the fast budget at FAST_POINTS (one process, minutes; larger errors)."""
+    """Run the fast budget at FAST_POINTS (one process, minutes; larger errors; scenes of
+    granseg.campaigns.enskog_fig3)."""
     from ..dsmc import simulate
 
     rows = []
     for i, (w, m) in enumerate(FAST_POINTS):
         sc = scene_for(w, m, "fast", POINTS.index((w, m)))
-        rows.append(row_of(sc, simulate(sc, progress=False)))
+        rows.append(row(sc, simulate(sc, progress=False)))
         if progress:
             progress(i + 1, len(FAST_POINTS))
     return rows

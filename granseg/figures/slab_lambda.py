@@ -20,67 +20,7 @@ from .. import thermal_diffusion_factor
 from ._common import SONINE1, SONINE2, FigureResult, Series, agg_figure, draw, finish, note_missing
 from .dilute_lambda import CASES, lambda_curves
 from .dsmc_points import check_budget
-
-OMEGAS = (0.7, 1.3, 1.6, 2.0, 3.0, 4.0)
-#: Per-budget run sizes of one point (see docs/DSMC.md, "Sizes").
-BUDGETS = {
-    "long": {"particles": 25000, "intruders": 25000, "equilibration": 150.0,
-              "duration": 250.0, "batches": 32},
-    "fast": {"particles": 6000, "intruders": 6000, "equilibration": 100.0,
-             "duration": 100.0, "batches": 16},
-}
-
-
-#: g*/g in the bulk of this slab (walls 0.8/0.25, L = 50 lambda): m/(dT/dz) ~ -30
-#: (measured: g* = -0.299 at g = 0.01); used only for the intruders' starting profile.
-GSTAR_PER_G = -30.0
-
-
-def scene_for(omega: float, alpha: float, alpha0: float, g: float, budget: str,
-              seed: int, length: float = 50.0, time_factor: float = 1.0,
-              batches: "int | None" = None) -> dict:
-    """One fig2 point in the slab. The intruders start (half-way through the equilibration)
-    from n0 ~ n T^(-Lambda[2]), the second Sonine's Lambda at the expected g*: heavy intruders relax
-    diffusively over ~50-150/nu, so a start near the answer shortens the equilibration; the
-    production run's first-vs-last-third test reports a point as not relaxed otherwise.
-
-    length (mean free paths, 5 cells each) and time_factor (multiplies the equilibration and
-    the production) size the slab for heavy intruders, whose relaxation length and time are
-    longer than the gas's; at the defaults the scene is the shipped long/fast one. batches
-    (default: the budget's) lengthens the production at a fixed batch length: the same run
-    directory, so a finished run resumed at more batches is extended, not re-run."""
-    guess = round(float(thermal_diffusion_factor(
-        d=3, M=omega ** 3, omega=omega, phi=0.0, alpha=alpha, alpha0=alpha0,
-        gstar=GSTAR_PER_G * g * 50.0 / length, order=2)), 4)
-    b = dict(BUDGETS[budget])
-    tag = ""
-    if length != 50.0 or time_factor != 1.0:
-        b["equilibration"] *= time_factor
-        b["duration"] *= time_factor
-        tag = f"_L{length:g}_t{time_factor:g}"
-    if batches is not None and batches != b["batches"]:
-        b["duration"] *= batches / b["batches"]
-        b["batches"] = batches
-    return {
-        "name": f"slab_fig2_a{alpha:g}_a0{alpha0:g}_w{omega:g}_g{g:g}_{budget}{tag}",
-        "description": "d=3, phi=0, M=omega^3: Lambda (1) in a slab with local energy balance",
-        "system": {"d": 3, "M": omega ** 3, "omega": omega, "phi": 0.0, "alpha": alpha,
-                   "alpha0": alpha0},
-        "effects": {"thermostat": True, "dense": False},
-        "observables": {"gamma": True},
-        "geometry": {"kind": "slab", "length": length, "cells": int(round(5 * length)),
-                     "bulk_margin": 5.0,
-                     "intruder_margin": 3.0, "intruder_start_lambda": guess},
-        "walls": {"T_bottom": 0.8, "T_top": 0.25},
-        "field": {"g": g},
-        "budget": {"dt": 0.025, "sample_every": 0.25, "seed": seed, "checkpoint_every": 60.0,
-                   **b},
-    }
-
-
-def seed_for(alpha: float, alpha0: float, index: int) -> int:
-    return 7000 + 100 * int(round(10 * alpha)) + 10 * int(round(10 * alpha0)) + index
-
+from ..campaigns.slab_fig2 import OMEGAS, scene_for, seed_for
 
 def stored_points() -> list[dict]:
     """Rows of granseg/data/slab_fig2.csv (empty if absent), one per (alpha, alpha0, omega):
@@ -114,7 +54,8 @@ def chi2_against(order: int, rows: list[dict]) -> tuple[float, int]:
 
 
 def fast_points(progress=None) -> list[dict]:
-    """Run the fast budget at (0.7, 0.7) (one process, a few minutes)."""
+    """Run the fast budget at (0.7, 0.7) (one process, a few minutes; scenes of
+    granseg.campaigns.slab_fig2)."""
     from ..dsmc import simulate
 
     rows = []
