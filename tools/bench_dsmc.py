@@ -252,7 +252,7 @@ def slab_rate(n: int, seconds: float, raw: dict | None = None) -> float:
     or at the slab scene raw."""
     from granseg.dsmc import slab_run as sr
     from granseg.dsmc.slab_layout import TALLY
-    from granseg.figures.slab_lambda import scene_for
+    from granseg.campaigns.slab_fig2 import scene_for
 
     raw = raw or scene_for(1.6, 0.7, 0.7, 0.0, "long", 1)
     raw["budget"].update(particles=n, intruders=n)
