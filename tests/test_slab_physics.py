@@ -13,7 +13,7 @@ Default run (each well under 20 s on one free core):
   and is resolved from the second Sonine's;
 * check 5: halving d ln T/dz leaves that Lambda unchanged;
 * check 6: at phi = 0 and g* ~ -1.7 the sign of Lambda is that of gamma - M.
-The scenes of checks 3, 5, 6 are in granseg.dsmc.slab_checks (budget "fast" here, "long" in
+The scenes of checks 3, 5, 6 are in granseg.campaigns.slab_checks (budget "fast" here, "long" in
 tests/test_slab_slow.py and tools/slab_checks.py). The Fourier conductivity and the long
 versions are in tests/test_slab_slow.py behind the slow marker.
 """
@@ -22,7 +22,7 @@ import math
 import pytest
 
 from granseg.dsmc import simulate
-from granseg.dsmc import slab_checks
+from granseg.campaigns import slab_checks
 from tests.reference.periodic_box import assert_box_matches_homogeneous
 
 BUDGET = {"dt": 0.02, "sample_every": 0.2, "batches": 32, "checkpoint_every": 1e9}

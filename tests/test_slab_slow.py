@@ -17,14 +17,14 @@
 (6) Gravity at phi = 0, g* ~ -1.7: sign(Lambda) = sign(gamma - M) by > 5 sigma, with the
     measured Lambda within 3.5 sigma + 10 % of the second Sonine's at the bulk-mean g* (the
     10 %: g* varies along the slab, so the fit and the mean-g* theory weigh it differently).
-Scenes: granseg.dsmc.slab_checks, budget "long" (what python -m tools.slab_checks stores).
+Scenes: granseg.campaigns.slab_checks, budget "long" (what python -m tools.slab_checks stores).
 """
 import math
 
 import pytest
 
 from granseg.dsmc import simulate
-from granseg.dsmc import slab_checks
+from granseg.campaigns import slab_checks
 
 pytestmark = pytest.mark.slow
 

@@ -238,8 +238,8 @@ class Campaign:
 
     row(scene, result) -> dict is the row of one run; arrange(rows) -> rows orders the run
     rows (and adds columns that compare rows); derive(rows) -> rows computes the rows that
-    combine runs (each with ``derived_from``: their digests); csv: which rows form the CSV
-    ("runs" or "derived")."""
+    combine runs (each with ``derived_from``: their digests; a stored one of the same inputs
+    is kept); csv: which rows form the CSV ("runs" or "derived")."""
 
     stem: str
     description: str
@@ -295,13 +295,21 @@ class Campaign:
         runs = list(rows.values())
         if self.arrange is not None:
             runs = self.arrange(runs)
-        derived = self.derive(runs) if self.derive else []
+        stored = {_inputs(r): r for r in now["points"] if "derived_from" in r}
+        derived = [stored.get(_inputs(r), r) for r in (self.derive(runs) if self.derive else [])]
         points = runs + derived
         used = {d for r in points for d in ([r["digest"]] if "digest" in r
                                            else r.get("derived_from", []))}
         store.write(self.description, {d: s for d, s in scenes.items() if d in used}, points,
                     derived if self.csv == "derived" else runs)
         return points
+
+
+def _inputs(derived: dict) -> str:
+    """What a derived row is made of: the runs it combines and its text fields (a stored
+    derived row of the same inputs is kept as it is, not recomputed)."""
+    return json.dumps([derived["derived_from"],
+                       {k: v for k, v in derived.items() if isinstance(v, str)}], sort_keys=True)
 
 
 def load_points(stem: str, data: "str | Path | None" = None) -> dict[str, Any]:
