@@ -2,17 +2,13 @@
 tests/test_enskog_slab.py; docs/FINDINGS.md F16): the long check's run with one knob changed
 at a time.
 
-    python -m tools.enskog_fourier [--variants base,dilute,...] [--out PATH] [--list]
+    python -m tools.enskog_fourier [--variants base,dilute,...] [--data DIR] [--runs DIR]
+                                   [--list] [--workers K]
 
-Variants (VARIANTS; "base" is the former slow test's run at phi = 0.1: L = 20 lambda_ref,
-60 cells, walls 1/0.25, 20 000 particles, dt = 0.02/nu, 8/nu + 200/nu, seed 41): the time
-step, the cell size, the particles per cell, the slab length halved or doubled once, other
-seeds, the dilute slab (Boltzmann collisions) in the same geometry with the same knobs and
-with the wall temperature ratio halved (T_top = 0.5: the gradient halved at the same L), and
-phi = 0.2. "length_double" and "phi02_length_double" are the slow test's runs now. Every
-run appends a row (scene, seed, cost, the bulk profiles) to PATH (default
-granseg/data/enskog_fourier.json) when it ends; a variant already there is not re-run
-(resumable by variant). Findings: docs/FINDINGS.md F16.
+Scenes: granseg.campaigns.enskog_fourier (VARIANTS; "length_double" and
+"phi02_length_double" are the slow test's runs now). Every run adds a row (variant, changes,
+seed, cost, the bulk profiles) to granseg/data/enskog_fourier.json when it ends; a variant
+whose scene is stored is not re-run.
 
 Each row holds, over the run's bulk (bulk_margin = 3 wall-cell mean free paths):
 * ``ratio``: measured over Enskog conductivity at the local phi(z), chi(z)
@@ -30,72 +26,25 @@ Each row holds, over the run's bulk (bulk_margin = 3 wall-cell mean free paths):
   -(5/4) dt d(n T^2)/dz / q_planes of a kinetic flux sampled after the free flight rather
   than during it, and the kinetic and collisional ratios with q_snapshot corrected by it
   (``*_timed``; rows made before this field was added lack it).
+Rows made before the campaign object hold ``cpu_s`` (the run's CPU seconds), later ones
+``wall_time``.
 """
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from granseg.campaigns.enskog_fourier import DESCRIPTION, VARIANTS, scene
+from granseg.dsmc.campaign import Campaign
+
+ROOT = Path(__file__).resolve().parents[1]
 LAM_REF = 1.0 / (math.sqrt(2.0) * math.pi)  # lambda_ref in the kernel's length unit
-#: The long check's run (tests/test_enskog_slab.py, test_fourier_flow_conductivity_long).
-BASE = {"phi": 0.1, "length": 20.0, "cells": 60, "particles": 20000, "dt": 0.02,
-        "equilibration": 8.0, "duration": 200.0, "seed": 41, "dense": True, "T_top": 0.25}
-#: name -> changes to BASE
-VARIANTS: dict[str, dict[str, Any]] = {
-    "base": {},
-    "dilute": {"phi": 0.0, "dense": False},
-    "dt_half": {"dt": 0.01},
-    "cells_double": {"cells": 120},
-    "particles_half": {"particles": 10000, "duration": 400.0},
-    "length_double": {"length": 40.0, "cells": 120, "particles": 40000, "equilibration": 30.0},
-    "dilute_length_double": {"phi": 0.0, "dense": False, "length": 40.0, "cells": 120,
-                             "particles": 40000, "equilibration": 30.0},
-    "base_seed42": {"seed": 42},
-    "base_seed43": {"seed": 43},
-    "dilute_long": {"phi": 0.0, "dense": False, "duration": 2000.0, "seed": 42},
-    "length_double_long": {"length": 40.0, "cells": 120, "particles": 40000,
-                           "equilibration": 30.0, "duration": 800.0, "seed": 42},
-    "dilute_cells_double_long": {"phi": 0.0, "dense": False, "cells": 120, "duration": 2000.0,
-                                 "seed": 42},
-    "dilute_dt_half_long": {"phi": 0.0, "dense": False, "dt": 0.01, "duration": 2000.0,
-                            "seed": 42},
-    "dilute_gradient_half_long": {"phi": 0.0, "dense": False, "T_top": 0.5, "duration": 2000.0,
-                                  "seed": 42},
-    "dilute_length_double_long": {"phi": 0.0, "dense": False, "length": 40.0, "cells": 120,
-                                  "particles": 40000, "equilibration": 30.0,
-                                  "duration": 1000.0, "seed": 42},
-    "dilute_long_seed43": {"phi": 0.0, "dense": False, "duration": 2000.0, "seed": 43},
-    "dilute_dt_half_long_seed43": {"phi": 0.0, "dense": False, "dt": 0.01, "duration": 2000.0,
-                                   "seed": 43},
-    "dt_half_long": {"dt": 0.01, "duration": 800.0, "seed": 42},
-    "phi02": {"phi": 0.2, "dt": 0.015},
-    "phi02_length_double": {"phi": 0.2, "dt": 0.015, "length": 40.0, "cells": 120,
-                            "particles": 40000, "equilibration": 30.0},
-}
-DEFAULT_OUT = Path(__file__).resolve().parents[1] / "granseg" / "data" / "enskog_fourier.json"
 MARGINS = (3.0, 4.5, 6.0, 9.0)
-
-
-def scene(name: str, **kw: Any) -> dict[str, Any]:
-    """The Fourier-flow slab of check 3 with BASE changed by kw."""
-    p = {**BASE, **kw}
-    return {"name": f"fourier_{name}", "system": {"d": 3, "phi": p["phi"], "alpha": 1.0},
-            "effects": {"dense": p["dense"], "thermostat": False},
-            "observables": {"gamma": False},
-            "geometry": {"kind": "slab", "length": p["length"], "cells": p["cells"],
-                         "bulk_margin": 3.0},
-            "walls": {"T_bottom": 1.0, "T_top": p["T_top"]},
-            "budget": {"particles": p["particles"], "intruders": 0, "dt": p["dt"],
-                       "sample_every": 0.2, "equilibration": p["equilibration"],
-                       "duration": p["duration"], "batches": 16, "seed": p["seed"],
-                       "checkpoint_every": 1e9}}
 
 
 def ratio_over(pr: dict[str, np.ndarray], phi_ref: float, cells: np.ndarray, dz: float,
@@ -173,18 +122,21 @@ def analyse(sc: dict[str, Any], res: Any) -> dict[str, Any]:
     }
 
 
-def _load(path: Path) -> dict[str, Any]:
-    return json.loads(path.read_text()) if path.exists() else {"rows": []}
+def row(sc: dict[str, Any], res: Any) -> dict[str, Any]:
+    """The stored row of one variant's run."""
+    name = sc["name"].removeprefix("fourier_")
+    return {"variant": name, "changes": VARIANTS[name], "seed": sc["budget"]["seed"],
+            "wall_time": res.wall_time, **analyse(sc, res)}
 
 
 def main(argv: list[str] | None = None) -> int:
-    from granseg.dsmc import simulate
-
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--variants", default="base,dilute,dt_half,cells_double,particles_half",
                     help="comma-separated names of VARIANTS")
-    ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    ap.add_argument("--data", default=str(ROOT / "granseg" / "data"))
+    ap.add_argument("--runs", default="granseg-runs/enskog_fourier")
+    ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--list", action="store_true", help="print the variants and exit")
     a = ap.parse_args(argv)
     if a.list:
@@ -197,25 +149,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"granseg: error: --variants: unknown {bad}; allowed {sorted(VARIANTS)}",
               file=sys.stderr)
         return 2
-    store = _load(a.out)
-    done = {r["variant"] for r in store["rows"]}
-    for name in names:
-        if name in done:
-            print(f"{name}: stored, skipped", flush=True)
-            continue
-        sc = scene(name, **VARIANTS[name])
-        t0 = time.process_time()
-        res = simulate(sc, progress=False)
-        row = {"variant": name, "changes": VARIANTS[name], "scene": sc,
-               "seed": sc["budget"]["seed"], "cpu_s": time.process_time() - t0,
-               **analyse(sc, res)}
-        store["rows"].append(row)
-        a.out.parent.mkdir(parents=True, exist_ok=True)
-        a.out.write_text(json.dumps(store, indent=1, default=float) + "\n")
-        print(f"{name}: ratio {row['ratio']:.4f} +- {row['ratio_err']:.4f}, kinetic "
-              f"{row['kinetic_ratio']:.4f}, thirds "
-              + ", ".join(f"{r:.4f}+-{e:.4f}" for r, e in row["thirds"])
-              + f", cpu {row['cpu_s']:.0f} s", flush=True)
+    Campaign("enskog_fourier", DESCRIPTION, [scene(n, **VARIANTS[n]) for n in names],
+             row).run(a.data, a.runs, workers=a.workers, progress=True)  # rows in run order
     return 0
 
 
