@@ -10,7 +10,7 @@ tools/slab_fig2 (g = 0, granseg/data/slab_fig2.json) and of its --gravity series
 (granseg/data/slab_fig2_gravity.json); s and Lambda_0 come from a weighted least-squares
 line through (g*, Lambda) with the errors of both propagated (errors of g* are ~1 %, neglected).
 D0* is measured here by the homogeneous DSMC (mean-square displacement) at the same point
-(a point already in slab_diffusion.json reuses its D0*).
+(scenes: granseg.campaigns.slab_diffusion; a D0* run stored in slab_diffusion.json is reused).
 
 --local: under gravity g* = m g/(dT/dz) varies along the slab, so one Lambda per run pairs a
 curved profile with a mean g*. Instead, the bulk of every gravity run is cut into --bins
@@ -19,42 +19,30 @@ the slope of T(z)) are measured, with their covariance from a delete-one-block j
 over the run's production batches (read from the run's checkpoint under --slab-runs), and
 (4) is fitted as Lambda(z) = Lambda_0 + s g*(z) over all slices and the g = 0 point (whose
 Lambda is uniform). chi^2/dof tests that Lambda(z) is linear in the local g*.
-Writes granseg/data/slab_diffusion.{csv,json}.
+Writes granseg/data/slab_diffusion.{csv,json}: the D0* runs' rows and the fits (derived rows,
+one per point and method: the CSV).
 """
 from __future__ import annotations
 
 import argparse
-import csv
-import json
 import math
 import sys
 from pathlib import Path
 
 import numpy as np
 
+import granseg
+from granseg.campaigns.slab_diffusion import DESCRIPTION, d0_row, d0_scene
+from granseg.dsmc import slab_run
+from granseg.dsmc.campaign import Campaign, load_points
+from granseg.dsmc.scene import load_scene
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-import granseg  # noqa: E402
-from granseg.dsmc import simulate, slab_run  # noqa: E402
-from granseg.dsmc.scene import load_scene  # noqa: E402
-
-
-def d0_scene(omega: float, alpha: float, alpha0: float, seed: int) -> dict:
-    """Homogeneous dilute heated gas at the slab point; MSD windows in units of the intruder's
-    velocity relaxation time 1/(nu nu_D*) (nu_D* of the theory, used only for the windows)."""
-    M = omega ** 3
-    tv = 1.0 / float(granseg.coefficients(d=3, M=M, omega=omega, phi=0.0, alpha=alpha,
-                                          alpha0=alpha0).nu_D_star)
-    return {"name": f"D0_w{omega:g}_a{alpha:g}_a0{alpha0:g}",
-            "system": {"d": 3, "M": M, "omega": omega, "phi": 0.0, "alpha": alpha,
-                       "alpha0": alpha0},
-            "effects": {"thermostat": True, "dense": False},
-            "observables": {"gamma": True, "D0": True, "msd_segment": 12 * tv,
-                            "msd_fit_from": 5 * tv, "subensembles": 10},
-            "budget": {"particles": 20000, "intruders": 20000, "dt": 2.5e-3,
-                       "sample_every": tv / 4, "equilibration": 10.0,
-                       "duration": 120 * tv, "seed": seed, "batches": 10}}
+ORDERS = (1, 2, 6)
+COLUMNS = ("omega", "M", "alpha", "alpha0", "method", "points", "chi2", "dof", "Lambda0",
+           "Lambda0_err", "slope", "slope_err", "D0_star", "D0_star_err", "D_star", "D_star_err",
+           "DT_star", "DT_star_err", "gamma_homogeneous", "statuses",
+           *(f"{q}_sonine{o}" for o in ORDERS for q in ("D0_star", "D_star", "DT_star")))
 
 
 def local_slices(point: dict, scene: dict, slab_runs: Path, bins: int,
@@ -120,13 +108,70 @@ def _points(data: Path) -> list[tuple[dict, dict]]:
     """(row, scene) of the stored g = 0 and gravity slab runs."""
     out = []
     for stem in ("slab_fig2", "slab_fig2_gravity"):
-        d = json.loads((data / f"{stem}.json").read_text())
-        out += list(zip(d["points"], d["scenes"]))
+        d = load_points(stem, data)
+        out += [(p, d["scenes"][p["digest"]]) for p in d["points"] if "digest" in p]
     return out
 
 
 def _size(pair) -> tuple[float, float]:
     return pair[1]["geometry"]["length"], pair[1]["budget"]["duration"]
+
+
+def fit_row(key: tuple, ps: list, d0: dict, args) -> dict | None:
+    """The derived row of one point (omega, alpha, alpha0): the line through (g*, Lambda) of
+    its slab runs (or the local fit), D0* of its homogeneous run d0, D* and D^T* by (4)."""
+    w, a, a0 = key
+    zero = [q for q in ps if q[0]["g"] == 0]
+    grav = [q for q in ps if q[0]["g"] > 0]
+    if not zero or not grav or len(ps) < 2:
+        return None
+    zero = max(zero, key=_size)[0]
+    if args.local:
+        slices = []
+        for p, sc in grav:
+            try:
+                slices.append(local_slices(p, sc, Path(args.slab_runs), args.bins))
+            except FileNotFoundError:
+                print(f"omega={w:g} g={p['g']:g}: no checkpoint under {args.slab_runs}; "
+                      "skipped", flush=True)
+        if not slices:
+            return None
+        lam0, s, cov, chi2, dof = local_fit(zero, slices)
+        npts = 1 + sum(sl[0].size for sl in slices)
+    else:
+        sel = [zero] + [q[0] for q in grav]
+        x = np.array([p["gstar"] for p in sel])
+        y = np.array([p["Lambda"] for p in sel])
+        e = np.array([p["Lambda_err"] for p in sel])
+        A = np.vstack([np.ones_like(x), x]).T / e[:, None]
+        cov = np.linalg.inv(A.T @ A)
+        lam0, s = cov @ (A.T @ (y / e))
+        chi2, dof = float(np.sum(((y - lam0 - s * x) / e) ** 2)), len(sel) - 2
+        npts = len(sel)
+    D0, D0e, gam_h = d0["D0_star"], d0["D0_star_err"], d0["gamma"]
+    # D* = -D0 (1 + s), D^T* = D0 (Lambda_0 - s), errors from cov(lam0, s) and D0
+    D = -D0 * (1 + s)
+    DT = D0 * (lam0 - s)
+    D_err = math.sqrt((D0 * cov[1, 1] ** 0.5) ** 2 + ((1 + s) * D0e) ** 2)
+    DT_err = math.sqrt(D0 ** 2 * (cov[0, 0] + cov[1, 1] - 2 * cov[0, 1])
+                       + ((lam0 - s) * D0e) ** 2)
+    row = {"omega": w, "M": w ** 3, "alpha": a, "alpha0": a0,
+           "method": "local" if args.local else "mean",
+           "points": npts, "chi2": chi2, "dof": dof,
+           "Lambda0": float(lam0), "Lambda0_err": float(cov[0, 0] ** 0.5),
+           "slope": float(s), "slope_err": float(cov[1, 1] ** 0.5),
+           "D0_star": D0, "D0_star_err": D0e, "D_star": float(D), "D_star_err": D_err,
+           "DT_star": float(DT), "DT_star_err": DT_err, "gamma_homogeneous": gam_h,
+           "statuses": "; ".join(f"g={q[0]['g']:g}: {q[0]['status']}"
+                                 for q in [(zero, None)] + grav)}
+    for order in ORDERS:
+        c = granseg.coefficients(d=3, M=w ** 3, omega=w, phi=0.0, alpha=a, alpha0=a0,
+                                 order=order)
+        row[f"D0_star_sonine{order}"] = float(c.D0_star)
+        row[f"D_star_sonine{order}"] = float(c.D_star)
+        row[f"DT_star_sonine{order}"] = float(c.DT_star)
+    print(row, flush=True)
+    return {**row, "derived_from": [d0["digest"]]}
 
 
 def main(argv=None) -> int:
@@ -142,11 +187,10 @@ def main(argv=None) -> int:
     ap.add_argument("--slab-runs", default="granseg-runs/slab_fig2",
                     help="where tools.slab_fig2 kept the gravity runs' checkpoints")
     ap.add_argument("--bins", type=int, default=4, help="bulk slices per gravity run")
+    ap.add_argument("--workers", type=int, default=1)
     args = ap.parse_args(argv)
-    data = Path(args.data)
-    method = "local" if args.local else "mean"
     groups: dict[tuple, list] = {}
-    for p, sc in _points(data):
+    for p, sc in _points(Path(args.data)):
         if p["Lambda"] is None:
             continue
         if p["g"] == 0 and p["status"] != "measured":
@@ -155,80 +199,18 @@ def main(argv=None) -> int:
                 and not args.include_flagged:
             continue
         groups.setdefault((p["omega"], p["alpha"], p["alpha0"]), []).append((p, sc))
-    prev = (json.loads((data / "slab_diffusion.json").read_text())
-            if (data / "slab_diffusion.json").exists() else {"rows": [], "homogeneous_scenes": []})
-    prev_rows = {(r["omega"], r["alpha"], r["alpha0"], r.get("method", "mean")): r
-                 for r in prev["rows"]}
-    prev_d0 = {(r["omega"], r["alpha"], r["alpha0"]): (r, sc)
-               for r, sc in zip(prev["rows"], prev["homogeneous_scenes"])}
-    rows, scenes = dict(prev_rows), {k: v[1] for k, v in prev_d0.items()}
-    for (w, a, a0), ps in sorted(groups.items()):
-        zero = [q for q in ps if q[0]["g"] == 0]
-        grav = [q for q in ps if q[0]["g"] > 0]
-        if not zero or len({q[0]["g"] for q in grav}) < 1 or len(ps) < 2:
-            continue
-        zero = max(zero, key=_size)[0]
-        if args.local:
-            slices = []
-            for p, sc in grav:
-                try:
-                    slices.append(local_slices(p, sc, Path(args.slab_runs), args.bins))
-                except FileNotFoundError:
-                    print(f"omega={w:g} g={p['g']:g}: no checkpoint under {args.slab_runs}; "
-                          "skipped", flush=True)
-            if not slices:
-                continue
-            lam0, s, cov, chi2, dof = local_fit(zero, slices)
-            npts = 1 + sum(sl[0].size for sl in slices)
-        else:
-            sel = [zero] + [q[0] for q in grav]
-            x = np.array([p["gstar"] for p in sel])
-            y = np.array([p["Lambda"] for p in sel])
-            e = np.array([p["Lambda_err"] for p in sel])
-            A = np.vstack([np.ones_like(x), x]).T / e[:, None]
-            cov = np.linalg.inv(A.T @ A)
-            lam0, s = cov @ (A.T @ (y / e))
-            chi2, dof = float(np.sum(((y - lam0 - s * x) / e) ** 2)), len(sel) - 2
-            npts = len(sel)
-        if (w, a, a0) in prev_d0:
-            r0 = prev_d0[(w, a, a0)][0]
-            D0, D0e, gam_h = r0["D0_star"], r0["D0_star_err"], r0["gamma_homogeneous"]
-        else:
-            scenes[(w, a, a0)] = d0_scene(w, a, a0, 9100 + int(round(100 * w)))
-            h = simulate(scenes[(w, a, a0)], out=args.runs, resume=True, progress=True)
-            D0, D0e, gam_h = h.D0_star, h.D0_star_err, h.gamma
-        # D* = -D0 (1 + s), D^T* = D0 (Lambda_0 - s), errors from cov(lam0, s) and D0
-        D = -D0 * (1 + s)
-        DT = D0 * (lam0 - s)
-        D_err = math.sqrt((D0 * cov[1, 1] ** 0.5) ** 2 + ((1 + s) * D0e) ** 2)
-        DT_err = math.sqrt(D0 ** 2 * (cov[0, 0] + cov[1, 1] - 2 * cov[0, 1])
-                           + ((lam0 - s) * D0e) ** 2)
-        row = {"omega": w, "M": w ** 3, "alpha": a, "alpha0": a0, "method": method,
-               "points": npts, "chi2": chi2, "dof": dof,
-               "Lambda0": float(lam0), "Lambda0_err": float(cov[0, 0] ** 0.5),
-               "slope": float(s), "slope_err": float(cov[1, 1] ** 0.5),
-               "D0_star": D0, "D0_star_err": D0e, "D_star": float(D), "D_star_err": D_err,
-               "DT_star": float(DT), "DT_star_err": DT_err, "gamma_homogeneous": gam_h,
-               "statuses": "; ".join(f"g={q[0]['g']:g}: {q[0]['status']}"
-                                     for q in [(zero, None)] + grav)}
-        for order in (1, 2, 6):
-            c = granseg.coefficients(d=3, M=w ** 3, omega=w, phi=0.0, alpha=a, alpha0=a0,
-                                     order=order)
-            row[f"D0_star_sonine{order}"] = float(c.D0_star)
-            row[f"D_star_sonine{order}"] = float(c.D_star)
-            row[f"DT_star_sonine{order}"] = float(c.DT_star)
-        rows[(w, a, a0, method)] = row
-        print(json.dumps(row), flush=True)
-    out = [rows[k] for k in sorted(rows)]
-    cols = sorted({c for r in out for c in r}, key=lambda c: (c not in out[0], c)) if out else []
-    cols = list(out[0]) + [c for c in cols if c not in out[0]] if out else []
-    with open(data / "slab_diffusion.csv", "w", newline="") as fh:
-        wr = csv.DictWriter(fh, cols)
-        wr.writeheader()
-        wr.writerows(out)
-    keys = [(r["omega"], r["alpha"], r["alpha0"]) for r in out]
-    (data / "slab_diffusion.json").write_text(json.dumps(
-        {"rows": out, "homogeneous_scenes": [scenes[k] for k in keys]}, indent=1))
+    usable = {k: ps for k, ps in groups.items()
+              if any(q[0]["g"] == 0 for q in ps) and any(q[0]["g"] > 0 for q in ps)}
+
+    def derive(runs: list[dict]) -> list[dict]:
+        d0 = {(r["omega"], r["alpha"], r["alpha0"]): r for r in runs}
+        rows = [fit_row(k, ps, d0[k], args) for k, ps in sorted(usable.items()) if k in d0]
+        return [r for r in rows if r is not None]
+
+    Campaign("slab_diffusion", DESCRIPTION, [d0_scene(*k) for k in sorted(usable)], d0_row,
+             columns=COLUMNS, derive=derive, csv="derived",
+             derived_key=lambda r: (r["omega"], r["alpha"], r["alpha0"], r["method"])).run(
+        args.data, args.runs, resume=True, workers=args.workers, progress=True)
     return 0
 
 

@@ -239,21 +239,25 @@ class Campaign:
     row(scene, result) -> dict is the row of one run; arrange(rows) -> rows orders the run
     rows (and adds columns that compare rows); derive(rows) -> rows computes the rows that
     combine runs (each with ``derived_from``: their digests; a stored one of the same inputs
-    is kept); csv: which rows form the CSV ("runs" or "derived")."""
+    is kept as stored, stored ones of other keys are kept), sorted by derived_key; csv:
+    which rows form the CSV ("runs" or "derived"); columns: the CSV's, or a function of its
+    rows."""
 
     stem: str
     description: str
     scenes: Sequence[Mapping[str, Any]]
     row: Callable[[Mapping[str, Any], Any], dict]
-    columns: Sequence[str] = ()
+    columns: "Sequence[str] | Callable[[list[dict]], Sequence[str]]" = ()
     cell: Callable[[Any], Any] = plain
     arrange: Callable[[list[dict]], list[dict]] | None = None
     derive: Callable[[list[dict]], list[dict]] | None = None
+    derived_key: Callable[[dict], Any] = lambda r: r["derived_from"]
     csv: str = "runs"
     log: Callable[[str], None] = field(default=lambda s: print(s, flush=True))
 
     def store(self, data: "str | Path") -> Store:
-        return Store(Path(data) / self.stem, self.columns, self.cell)
+        return Store(Path(data) / self.stem, () if callable(self.columns) else self.columns,
+                     self.cell)
 
     def run(self, data: "str | Path", runs: "str | Path", *, resume: bool = False,
             collect: bool = False, workers: int | None = 1, scheduler: Any = None,
@@ -295,13 +299,21 @@ class Campaign:
         runs = list(rows.values())
         if self.arrange is not None:
             runs = self.arrange(runs)
-        stored = {_inputs(r): r for r in now["points"] if "derived_from" in r}
-        derived = [stored.get(_inputs(r), r) for r in (self.derive(runs) if self.derive else [])]
-        points = runs + derived
+        old = [r for r in now["points"] if "derived_from" in r]
+        same = {_inputs(r): r for r in old}
+        key = self.derived_key
+        derived = {json.dumps(key(r)): r for r in old}
+        for r in self.derive(runs) if self.derive else []:
+            derived[json.dumps(key(r))] = same.get(_inputs(r), r)
+        derived_rows = sorted(derived.values(), key=key)
+        points = runs + derived_rows
         used = {d for r in points for d in ([r["digest"]] if "digest" in r
                                            else r.get("derived_from", []))}
+        table = derived_rows if self.csv == "derived" else runs
+        if callable(self.columns):
+            store = Store(store.stem, self.columns(table), self.cell)
         store.write(self.description, {d: s for d, s in scenes.items() if d in used}, points,
-                    derived if self.csv == "derived" else runs)
+                    table)
         return points
 
 
