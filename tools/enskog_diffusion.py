@@ -4,132 +4,78 @@ gravity strengths, D0* from the homogeneous Enskog DSMC, beside the Sonine order
     python -m tools.enskog_diffusion [--data DIR] [--runs DIR] [--workers K] [--phis 0.1,0.2]
                                      [--gravity 0,0.01]
 
-d = 3, sigma0/sigma = 2, m0/m = 1, alpha = alpha0 = 0.8 (the fig3 point whose Lambda the slab
-resolves best: -0.62 +- 0.03, light enough to relax within the fig3 budget). (4):
+Scenes: granseg.campaigns.enskog_diffusion. (4):
 Lambda = [beta D^T* - (p* + g*)(D0* + D*)]/(beta D0*) is linear in g* with slope
 s = -(D0* + D*)/(beta D0*) and intercept Lambda_0 = D^T*/D0* + p* s, so
 D* = -D0* (1 + beta s), D^T* = D0* (Lambda_0 - p* s), p* and beta = d(phi p*)/dphi at the
 runs' mean bulk phi. s and Lambda_0: weighted least-squares line through the three
-(g*, Lambda) (errors of g*, ~1 %, neglected). Slab scenes are the fig3 ones
-(granseg.figures.enskog_fig3.scene_for, walls 0.65/0.4) shortened to L = 20 lambda_ref in 80
-cells with 4000 + 4000 particles, so that the intruder profile relaxes (its slowest mode,
-slab_run.intruder_mode_time of the measured profile: 47/nu at phi = 0.1; ~200/nu at
-phi = 0.2, where two thirds of the intruders sit in the wall layers, against a flat
-L^2/(pi^2 D) of 53/nu), under the gravity g (g* = g/dT/dz ~ 0, -0.2, -0.4), dt = 0.02/nu
-(phi = 0.1) and 0.015/nu (phi = 0.2, chi 1.35x larger), 240/nu and 360/nu equilibration,
-400/nu and 1800/nu production (see PRODUCTION, ANALYSED: at phi = 0.2 the first 600/nu
-are not analysed). The slab numbers are recomputed from each run's checkpoint (every batch
-kept) with the current estimators; each point reports its error flag (< 8 independent
-blocks) and the start's memory left in the analysed window (start_memory). Every run is
-resumable under --runs (--gravity: only some g, to spread them over processes);
-granseg/data/enskog_diffusion.{csv,json} (rows, slab points with their per-batch Lambda
-traces, every scene and seed) is rewritten for the phis run, keeping the others.
+(g*, Lambda) (errors of g*, ~1 %, neglected). The slab numbers are recomputed from each
+run's checkpoint (every batch kept) by the current estimators over the last ANALYSED[phi]
+of the production (at phi = 0.2 the first 600/nu are not analysed); each point reports its
+error flag (< 8 independent blocks) and the start's memory left in the analysed window
+(start_memory). Every run is resumable under --runs (--gravity: only some g, to spread them
+over processes; no data written); granseg/data/enskog_diffusion.{csv,json} holds the runs'
+rows (slab points with their per-batch Lambda traces) and the fits per phi (derived rows,
+the CSV), every scene and seed; rows of the phis not run are kept.
 """
 from __future__ import annotations
 
 import argparse
-import csv
-import json
 import math
 import sys
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
+from granseg.campaigns.enskog_diffusion import (ALPHA, ANALYSED, DESCRIPTION, GRAVITY, M, OMEGA,
+                                                scenes, slab_scene)
+from granseg.dsmc.campaign import Campaign, run_campaign
+
 ROOT = Path(__file__).resolve().parents[1]
-
-from granseg.figures.enskog_fig3 import scene_for  # noqa: E402
-
-OMEGA, M, ALPHA = 2.0, 1.0, 0.8
-GRAVITY = (0.0, 0.01, 0.02)
-DT = {0.1: 0.02, 0.2: 0.015}
-#: Equilibration (1/nu; intruders restart half-way): the intruder profile's slowest mode
-#: relaxes over L^2/(pi^2 D) = 41/nu (phi = 0.1) and 59/nu (phi = 0.2) in this slab (D from
-#: D0* = (m0 nu/T) D_self); half the equilibration is ~3 of those.
-EQUILIBRATION = {0.1: 240.0, 0.2: 360.0}
-#: Production (1/nu) in BATCHES batches: with 4000 tracers Lambda fluctuates by ~0.11 over
-#: windows of 50/nu (the slowest mode's shot noise, correlated over ~tau), so a point needs
-#: ~10 tau for |error| ~ 0.04 (docs/FINDINGS.md F19, F18). phi = 0.2: the first 600/nu (40
-#: batches) were run first and did not relax (F19); at this density the intruders adsorb at
-#: the walls and the slowest mode of the profile is ~200/nu, not L^2/(pi^2 D) = 59/nu
-#: (docs/FINDINGS.md F24), so the production was extended (bit-identically, the batch
-#: length kept) to 1800/nu and only its last ANALYSED[phi] is used.
-PRODUCTION = {0.1: 400.0, 0.2: 1800.0}
-BATCHES = {0.1: 40, 0.2: 120}
-#: Length of production (1/nu, at its end) that enters the analysis; the rest of the
-#: production counts as equilibration (its relaxation shows in Lambda_trace).
-ANALYSED = {0.1: 400.0, 0.2: 1200.0}
-#: Seeds 9300 + 3 * PHI_INDEX[phi] + (0, 1, 2), whichever phis a call runs.
-PHI_INDEX = {0.1: 0, 0.2: 1}
 ORDERS = (1, 2, 4)
+COLUMNS = ("phi", "phi_bulk", "phi_bulk_spread", "omega", "M", "alpha", "points", "chi2",
+           "Lambda0", "Lambda0_err", "slope", "slope_err", "p_star", "beta", "D0_star",
+           "D0_star_err", "D_star", "D_star_err", "DT_star", "DT_star_err", "gamma_homogeneous",
+           "statuses", *(f"{q}_sonine{o}" for o in ORDERS
+                         for q in ("D0_star", "D_star", "DT_star", "Lambda0")))
 
 
-def slab_scene(phi: float, g: float, index: int) -> dict:
-    """The fig3 slab at solid fraction phi under gravity g (intruders restart from the mean
-    of Lambda[1], Lambda[2] at the g* this g is expected to give)."""
-    import granseg
-    sc = scene_for(OMEGA, M, "long", 0)
-    gstar_guess = -g / 0.052  # dT/dz ~ -0.052 in the bulk of this slab
-    guess = np.mean([float(granseg.thermal_diffusion_factor(
-        d=3, M=M, omega=OMEGA, phi=phi, alpha=ALPHA, gstar=gstar_guess, order=o))
-        for o in (1, 2)])
-    sc["name"] = f"enskog_diffusion_phi{phi:g}_g{g:g}"
-    sc["description"] = ("d=3, sigma0/sigma=2, m0/m=1, alpha=alpha0=0.8: Lambda(g*) in an "
-                         "Enskog slab with local energy balance, for D*, D^T*")
-    sc["system"]["phi"] = phi
-    sc["field"]["g"] = g
-    sc["geometry"].update({"length": 20.0, "cells": 80})
-    sc["geometry"]["intruder_start_lambda"] = round(float(guess), 4)
-    sc["budget"].update({"dt": DT[phi], "equilibration": EQUILIBRATION[phi],
-                         "duration": PRODUCTION[phi], "batches": BATCHES[phi],
-                         "particles": 4000, "intruders": 4000, "seed": 9300 + index})
-    return sc
-
-
-def d0_scene(phi: float, index: int) -> dict:
-    """Homogeneous heated Enskog gas at the slab point; MSD windows in units of the
-    intruder's velocity relaxation time 1/(nu nu_D*) (nu_D* of the theory, for the windows)."""
-    import granseg
-    tv = 1.0 / float(granseg.coefficients(d=3, M=M, omega=OMEGA, phi=phi, alpha=ALPHA).nu_D_star)
-    return {"name": f"enskog_diffusion_D0_phi{phi:g}",
-            "system": {"d": 3, "M": M, "omega": OMEGA, "phi": phi, "alpha": ALPHA},
-            "effects": {"thermostat": True, "dense": True},
-            "observables": {"gamma": True, "D0": True, "msd_segment": 12 * tv,
-                            "msd_fit_from": 5 * tv, "subensembles": 10},
-            "budget": {"particles": 20000, "intruders": 20000, "dt": DT[phi] / 4,
-                       "sample_every": tv / 4, "equilibration": 10.0,
-                       "duration": 120 * tv, "seed": 9400 + index, "batches": 10}}
-
-
-def _run(args: tuple) -> dict:
-    from tools.dsmc_paper_points import run_or_reuse
-    sc, runs = args
-    r = run_or_reuse(sc, Path(runs), resume=True, collect=False)
-    return {k: getattr(r, k) for k in vars(r) if k != "profiles"} \
-        if not hasattr(r, "summary") else r.summary()
-
-
-def analysed(sc: dict, runs: str, r: dict) -> dict:
+def reanalysed(sc: dict, runs: str, r: Any) -> dict:
     """The finished slab run's statistics over the last ANALYSED[phi] of its production,
     recomputed from its checkpoint (which keeps every batch's accumulators) by the current
-    estimators; wall_time and kernel from the run's result."""
-    from granseg.dsmc import checkpoint, slab_run
+    estimators (Lambda_trace_all: the whole production's); wall_time and kernel from the
+    run's result."""
     from granseg.dsmc.scene import load_scene
-    scene = load_scene(sc)
-    su, spec = slab_run.setup(scene), slab_run.spec_for(scene)
-    st = checkpoint.load(Path(runs) / sc["name"] / "checkpoint.npz", scene.to_dict())
+
     b = sc["budget"]
     keep = round(b["batches"] * ANALYSED[sc["system"]["phi"]] / b["duration"])
-    trace = slab_run.statistics(scene, su, spec, st, True).Lambda_trace  # whole production
-    for k in ("acc_prof", "acc_tally", "acc_n"):
-        st[k] = st[k][b["batches"] - keep:]
-    out = slab_run.statistics(scene, su, spec, st, True).summary()
-    out.update(wall_time=r["wall_time"], kernel=r["kernel"], Lambda_trace_all=trace)
+    run_dir = Path(runs) / load_scene(sc).label()
+    try:
+        from granseg.dsmc import reanalyse
+    except ImportError:  # before the simulator's public re-analysis
+        out, trace = _sliced(sc, run_dir, keep)
+    else:
+        trace = list(reanalyse(run_dir).Lambda_trace)
+        out = reanalyse(run_dir, last_batches=keep).summary()
+    out.update(wall_time=r.wall_time, kernel=r.kernel, Lambda_trace_all=trace)
     out["start_memory"], out["start_memory_err"] = start_memory(
         trace, b["equilibration"] / 2, b["duration"], keep / b["batches"],
         out["Lambda_tau_mode"])
     return out
+
+
+def _sliced(sc: dict, run_dir: Path, keep: int) -> tuple[dict, list[float]]:
+    from granseg.dsmc import checkpoint, slab_run
+    from granseg.dsmc.scene import load_scene
+
+    scene = load_scene(sc)
+    su, spec = slab_run.setup(scene), slab_run.spec_for(scene)
+    st = checkpoint.load(run_dir / "checkpoint.npz", scene.to_dict())
+    trace = slab_run.statistics(scene, su, spec, st, True).Lambda_trace  # whole production
+    for k in ("acc_prof", "acc_tally", "acc_n"):
+        st[k] = st[k][sc["budget"]["batches"] - keep:]
+    return slab_run.statistics(scene, su, spec, st, True).summary(), trace
 
 
 def start_memory(trace: list[float], since_start: float, duration: float, kept: float,
@@ -214,43 +160,31 @@ def main(argv=None) -> int:
                          "written (for spreading the points over processes)")
     args = ap.parse_args(argv)
     phis = [float(x) for x in args.phis.split(",")]
-    data = Path(args.data)
-    rows, points, scenes = [], [], []
-    for phi in phis:
-        i = PHI_INDEX[phi]
-        scs = [slab_scene(phi, g, 3 * i + k) for k, g in enumerate(GRAVITY)]
-        hsc = d0_scene(phi, i)
-        if args.gravity is not None:
-            want = [float(x) for x in args.gravity.split(",")]
-            with ProcessPoolExecutor(max_workers=max(1, args.workers)) as ex:
-                list(ex.map(_run, [(s, args.runs) for s in scs if s["field"]["g"] in want]))
-            continue
-        with ProcessPoolExecutor(max_workers=max(1, args.workers)) as ex:
-            res = list(ex.map(_run, [(s, args.runs) for s in [hsc] + scs]))
-        res[1:] = [analysed(s, args.runs, r) for s, r in zip(scs, res[1:])]
-        pts = [slab_point(s, r) for s, r in zip(scs, res[1:])]
-        for p in pts:
-            print(json.dumps(p), flush=True)
-        rows.append(fit(phi, pts, res[0]))
-        points += pts
-        scenes += [hsc] + scs
-        print(json.dumps(rows[-1]), flush=True)
-    if rows:  # keep the stored rows of the phis not run here
-        old = json.loads((data / "enskog_diffusion.json").read_text()) \
-            if (data / "enskog_diffusion.json").exists() else {}
-        keep = lambda items, f: [x for x in items if f(x) not in phis]  # noqa: E731
-        rows = sorted(keep(old.get("rows", []), lambda x: x["phi"]) + rows,
-                      key=lambda x: x["phi"])
-        points = sorted(keep(old.get("slab_points", []), lambda x: x["phi"]) + points,
-                        key=lambda x: (x["phi"], x["g"]))
-        scenes = keep(old.get("scenes", []), lambda x: x["system"]["phi"]) + scenes
-        cols = list(rows[0])
-        with open(data / "enskog_diffusion.csv", "w", newline="") as fh:
-            wr = csv.DictWriter(fh, cols)
-            wr.writeheader()
-            wr.writerows(rows)
-        (data / "enskog_diffusion.json").write_text(json.dumps(
-            {"rows": rows, "slab_points": points, "scenes": scenes}, indent=1, default=float))
+    if args.gravity is not None:
+        run_campaign([slab_scene(phi, float(g)) for phi in phis for g in args.gravity.split(",")],
+                     out=args.runs, resume=True, workers=args.workers)
+        return 0
+
+    def row(sc: dict, r: Any) -> dict:
+        if "geometry" not in sc:  # the homogeneous D0* run
+            return {"phi": sc["system"]["phi"], "D0_star": r.D0_star,
+                    "D0_star_err": r.D0_star_err, "gamma": r.gamma}
+        return slab_point(sc, reanalysed(sc, args.runs, r))
+
+    def derive(runs: list[dict]) -> list[dict]:
+        out = []
+        for phi in sorted({r["phi"] for r in runs}):
+            hom = [r for r in runs if r["phi"] == phi and "g" not in r]
+            pts = sorted((r for r in runs if r["phi"] == phi and "g" in r), key=lambda r: r["g"])
+            if hom and len(pts) == len(GRAVITY):
+                out.append({**fit(phi, pts, hom[0]),
+                            "derived_from": [hom[0]["digest"]] + [p["digest"] for p in pts]})
+        return out
+
+    Campaign("enskog_diffusion", DESCRIPTION, [s for phi in phis for s in scenes(phi)], row,
+             columns=COLUMNS, derive=derive, csv="derived", derived_key=lambda r: r["phi"],
+             arrange=lambda rows: sorted(rows, key=lambda r: (r["phi"], r.get("g", -1.0)))
+             ).run(args.data, args.runs, resume=True, workers=args.workers, progress=True)
     return 0
 
 
