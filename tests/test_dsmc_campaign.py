@@ -95,3 +95,48 @@ def test_vary_updates_sections_and_leaves_the_base_alone():
     out = cmp.vary(TINY, {"name": "x", "budget": {"seed": 5}})
     assert out["budget"] == {**TINY["budget"], "seed": 5} and out["name"] == "x"
     assert TINY["budget"]["seed"] == 3
+
+
+def _stored(stem):
+    return cmp.load_points(stem)
+
+
+STEMS = ("dsmc_paper_points", "dsmc_disk_points", "slab_fig2", "slab_fig2_gravity",
+         "enskog_fig3", "slab_checks", "slab_diffusion", "enskog_diffusion", "enskog_fourier")
+
+
+@pytest.mark.parametrize("stem", STEMS)
+def test_stored_data_have_the_one_schema_and_scenes_keyed_by_their_digest(stem):
+    data = _stored(stem)
+    assert set(data) == {"description", "scenes", "points"} and data["description"]
+    for d, sc in data["scenes"].items():
+        assert cmp.digest(sc) == d, sc.get("name")  # the scene language still reads them
+    for p in data["points"]:
+        assert ("digest" in p) != ("derived_from" in p)
+        assert all(d in data["scenes"] for d in p.get("derived_from", [p.get("digest")]))
+
+
+def test_campaign_definitions_reproduce_the_stored_scenes():
+    """Re-running a tool reuses every stored run: its campaign's scenes have the stored
+    digests (the fig2 points in their longer slabs and runs need the tool's options)."""
+    from granseg.campaigns import (disk_points, enskog_diffusion, enskog_fig3, enskog_fourier,
+                                   paper_points, slab_checks, slab_diffusion, slab_fig2)
+
+    made = {
+        "dsmc_paper_points": paper_points.scenes("long", extra=True),
+        "dsmc_disk_points": disk_points.scenes(),
+        "enskog_fig3": [s for b in ("long", "long_relax", "long_blocks")
+                        for s in enskog_fig3.campaign(b).scenes],
+        "slab_checks": slab_checks.campaign("long").scenes,
+        "slab_fig2_gravity": slab_fig2.campaign(
+            [(w, 0.7, 0.7, g) for w in (1.6, 3.0) for g in (0.01, 0.02)], gravity=True).scenes,
+        "slab_diffusion": [slab_diffusion.d0_scene(w, 0.7, 0.7) for w in (1.6, 3.0)],
+        "enskog_diffusion": enskog_diffusion.scenes(0.1) + enskog_diffusion.scenes(0.2),
+        "enskog_fourier": [enskog_fourier.scene(n, **v)
+                           for n, v in enskog_fourier.VARIANTS.items()],
+    }
+    for stem, scenes in made.items():
+        assert set(_stored(stem)["scenes"]) <= {cmp.digest(s) for s in scenes}, stem
+    fig2 = {cmp.digest(s) for s in slab_fig2.campaign(
+        [(w, a, a0, 0.0) for w in slab_fig2.OMEGAS for a, a0 in slab_fig2.ALPHAS]).scenes}
+    assert len(fig2 & set(_stored("slab_fig2")["scenes"])) >= 8
