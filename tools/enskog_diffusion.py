@@ -1,5 +1,6 @@
 """D* and D^T* measured in the Enskog slab at phi = 0.1 and 0.2: Lambda at g = 0 and two
-gravity strengths, D0* from the homogeneous Enskog DSMC, beside the Sonine orders 1, 2, N.
+gravity strengths, D0* from the homogeneous Enskog DSMC, beside the Sonine orders of
+granseg.parameters.COMPARE_ORDERS.
 
     python -m tools.enskog_diffusion [--data DIR] [--runs DIR] [--workers K] [--phis 0.1,0.2]
                                      [--gravity 0,0.01]
@@ -31,9 +32,10 @@ import numpy as np
 from granseg.campaigns.enskog_diffusion import (ALPHA, ANALYSED, DESCRIPTION, GRAVITY, M, OMEGA,
                                                 scenes, slab_scene)
 from granseg.dsmc.campaign import Campaign, run_campaign
+from granseg.parameters import COMPARE_ORDERS
 
 ROOT = Path(__file__).resolve().parents[1]
-ORDERS = (1, 2, 4)
+ORDERS = COMPARE_ORDERS
 COLUMNS = ("phi", "phi_bulk", "phi_bulk_spread", "omega", "M", "alpha", "points", "chi2",
            "Lambda0", "Lambda0_err", "slope", "slope_err", "p_star", "beta", "D0_star",
            "D0_star_err", "D_star", "D_star_err", "DT_star", "DT_star_err", "gamma_homogeneous",

@@ -32,13 +32,14 @@ from pathlib import Path
 import numpy as np
 
 import granseg
+from granseg.parameters import COMPARE_ORDERS
 from granseg.campaigns.slab_diffusion import DESCRIPTION, d0_row, d0_scene
 from granseg.dsmc import slab_run
 from granseg.dsmc.campaign import Campaign, load_points
 from granseg.dsmc.scene import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
-ORDERS = (1, 2, 6)
+ORDERS = COMPARE_ORDERS
 COLUMNS = ("omega", "M", "alpha", "alpha0", "method", "points", "chi2", "dof", "Lambda0",
            "Lambda0_err", "slope", "slope_err", "D0_star", "D0_star_err", "D_star", "D_star_err",
            "DT_star", "DT_star_err", "gamma_homogeneous", "statuses",

@@ -17,6 +17,7 @@ from typing import Any
 
 from .. import thermal_diffusion_factor
 from ..dsmc.campaign import Campaign, vary
+from ..parameters import COMPARE_ORDERS
 
 #: (sigma0/sigma, m0/m) of the experiment: on each side of the first and second boundaries.
 POINTS = ((2.0, 2.5), (2.0, 3.5), (3.0, 5.0), (3.0, 10.0),
@@ -54,12 +55,13 @@ BASE: dict[str, Any] = {
 }
 COLUMNS = ("omega", "M", "phi_bulk", "Lambda", "Lambda_err", "status", "Lambda_first",
            "Lambda_first_err", "Lambda_last", "Lambda_last_err", "curvature", "curvature_err",
-           "Lambda_sonine1", "Lambda_sonine2", "gamma", "gamma_err", "gamma_theory", "dlnT",
+           *(f"Lambda_sonine{o}" for o in COMPARE_ORDERS),
+           "gamma", "gamma_err", "gamma_theory", "dlnT",
            "lambda_grad_max", "bulk_lo", "bulk_hi", "nu_coll_gas", "nu_coll_intruder", "seed",
            "wall_time", "Lambda_blocks", "error_flag")
 DESCRIPTION = ("Enskog slab DSMC (granseg.dsmc) at points of fig3: d=3, phi=0.1, "
                "alpha=alpha0=0.8, g*=0; Lambda with one standard error, its per-batch "
-               "trace, the Sonine orders 1 and 2 at g*=0.")
+               "trace, the Sonine orders of COMPARE_ORDERS at the measured bulk phi and g*.")
 
 
 def theory(omega: float, M: float, order: int, phi: float = PHI) -> float:
@@ -89,8 +91,7 @@ def row(sc: dict, r: Any) -> dict[str, Any]:
             "Lambda_first_err": _num(r.Lambda_first_err), "Lambda_last": _num(r.Lambda_last),
             "Lambda_last_err": _num(r.Lambda_last_err), "curvature": _num(r.curvature),
             "curvature_err": _num(r.curvature_err),
-            "Lambda_sonine1": r.Lambda_theory.get("1"),
-            "Lambda_sonine2": r.Lambda_theory.get("2"),
+            **{f"Lambda_sonine{o}": r.Lambda_theory.get(str(o)) for o in COMPARE_ORDERS},
             "gamma": r.gamma, "gamma_err": r.gamma_err, "gamma_theory": r.gamma_theory,
             "dlnT": r.dlnT, "lambda_grad_max": r.lambda_grad_max, "bulk_lo": r.bulk[0],
             "bulk_hi": r.bulk[1], "nu_coll_gas": r.nu_coll_gas,

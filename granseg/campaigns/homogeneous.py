@@ -5,8 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any, Callable
 
-#: The Sonine orders the stored homogeneous data hold (their theory columns).
-ORDERS = (1, 2)
+from ..parameters import COMPARE_ORDERS as ORDERS
 
 
 def measured(r: Any, seed: int) -> dict[str, Any]:

@@ -41,6 +41,7 @@ import numpy as np
 
 from .. import thermal_diffusion_factor
 from ..dsmc.campaign import Campaign, vary
+from ..parameters import COMPARE_ORDERS
 
 #: Check 3 and 5: the light small elastic tracer.
 LIGHT_TRACER = {"M": 0.125, "omega": 0.5, "alpha": 1.0, "alpha0": 1.0}
@@ -53,9 +54,10 @@ GRAVITY_PAIR = ({"M": 0.5, "omega": 1.0, "alpha": 0.7, "alpha0": 0.7},
                 {"M": 2.0, "omega": 1.0, "alpha": 0.7, "alpha0": 0.7})
 GRAVITY_G = 0.22
 GRAVITY_LENGTH = 20.0
-#: The Sonine order taken as converged (the increments from 4 to 5 to 6 decrease
-#: geometrically by ~0.45, so the remainder beyond 6 is ~0.002 for the light tracer).
-CONVERGED_ORDER = 6
+#: The Sonine order taken as converged, the highest of COMPARE_ORDERS (the increments from
+#: 4 to 5 to 6 decrease geometrically by ~0.45, so the remainder beyond 6 is ~0.002 for the
+#: light tracer).
+CONVERGED_ORDER = COMPARE_ORDERS[-1]
 
 BUDGETS: dict[str, dict[str, Any]] = {
     # ~18 CPU-s per run on a free core. (The gas's density noise dominates the error of
@@ -143,10 +145,12 @@ COLUMNS = ("check", "name", "M", "omega", "alpha", "alpha0", "T_bottom", "T_top"
            "Lambda", "Lambda_err", "status", "Lambda_first", "Lambda_first_err", "Lambda_last",
            "Lambda_last_err", "curvature", "curvature_err", "gstar", "gstar_err", "gamma",
            "gamma_err", "gamma_theory", "dlnT", "lambda_grad_max", "bulk_lo", "bulk_hi",
-           "Lambda_sonine2", "Lambda_sonine6", "seed", "wall_time", "Lambda_blocks", "error_flag")
+           *(f"Lambda_sonine{o}" for o in COMPARE_ORDERS), "seed", "wall_time", "Lambda_blocks",
+           "error_flag")
 DESCRIPTION = ("Long runs of the slab DSMC's physics checks 3, 5, 6 (docs/DSMC.md): Lambda "
                "with one standard error and its per-batch trace; the theory's Sonine "
-               "orders 2 and 6; the check-3 pair's common relaxation fit (derived).")
+               "orders of COMPARE_ORDERS at the measured g*; the check-3 pair's common "
+               "relaxation fit (derived).")
 
 
 def scenes(budget: str) -> list[tuple[str, dict]]:
@@ -180,8 +184,7 @@ def row(scene: dict, r: Any) -> dict:
             "gstar_err": r.gstar_err, "gamma": r.gamma, "gamma_err": r.gamma_err,
             "gamma_theory": r.gamma_theory, "dlnT": r.dlnT,
             "lambda_grad_max": r.lambda_grad_max, "bulk_lo": r.bulk[0], "bulk_hi": r.bulk[1],
-            "Lambda_sonine2": theory(sy, 2, g),
-            "Lambda_sonine6": theory(sy, CONVERGED_ORDER, g),
+            **{f"Lambda_sonine{o}": theory(sy, o, g) for o in COMPARE_ORDERS},
             "seed": scene["budget"]["seed"], "wall_time": r.wall_time,
             "Lambda_blocks": r.Lambda_blocks, "error_flag": r.Lambda_error_flag,
             "Lambda_trace": r.Lambda_trace}

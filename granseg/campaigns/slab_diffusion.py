@@ -18,7 +18,7 @@ BASE: dict[str, Any] = {
 DESCRIPTION = ("D* and D^T* from Lambda(g*) of the slab DSMC (granseg/data/slab_fig2*.json) "
                "and D0* of the homogeneous DSMC (the run rows, one per point), by (4) at "
                "phi=0; the derived rows (one per point and fitting method) against the Sonine "
-               "orders 1, 2, 6.")
+               "orders of COMPARE_ORDERS.")
 
 
 #: The seeds of the stored runs, made under earlier seed rules, by (omega, alpha, alpha0).

@@ -14,6 +14,7 @@ from typing import Any
 
 from .. import thermal_diffusion_factor
 from ..dsmc.campaign import Campaign, vary
+from ..parameters import COMPARE_ORDERS
 
 OMEGAS = (0.7, 1.3, 1.6, 2.0, 3.0, 4.0)
 ALPHAS = ((0.7, 0.7), (0.5, 0.9))
@@ -40,12 +41,14 @@ BASE: dict[str, Any] = {
 }
 COLUMNS = ("alpha", "alpha0", "omega", "M", "g", "gstar", "gstar_err", "Lambda", "Lambda_err",
            "status", "Lambda_first", "Lambda_first_err", "Lambda_last", "Lambda_last_err",
-           "curvature", "curvature_err", "Lambda_sonine1", "Lambda_sonine2", "gamma",
+           "curvature", "curvature_err", *(f"Lambda_sonine{o}" for o in COMPARE_ORDERS),
+           "gamma",
            "gamma_err", "gamma_theory", "dlnT", "lambda_grad_max", "bulk_lo", "bulk_hi",
            "length", "duration", "seed", "wall_time", "Lambda_blocks", "error_flag")
 DESCRIPTION = {
     "slab_fig2": "Slab DSMC (granseg.dsmc) at the points of fig2: d=3, phi=0, g=0, M=omega^3; "
-                 "Lambda with one standard error, the Sonine orders 1 and 2.",
+                 "Lambda with one standard error, the Sonine orders of COMPARE_ORDERS at "
+                 "the measured g*.",
     "slab_fig2_gravity": "Slab DSMC (granseg.dsmc) at fig2's point omega=1.6 under gravity "
                          "(g = 0.01, 0.02): Lambda(g*) for D* and D^T*.",
 }
@@ -112,8 +115,7 @@ def row(sc: dict, r: Any) -> dict:
             "Lambda_first": r.Lambda_first, "Lambda_first_err": r.Lambda_first_err,
             "Lambda_last": r.Lambda_last, "Lambda_last_err": r.Lambda_last_err,
             "curvature": r.curvature, "curvature_err": r.curvature_err,
-            "Lambda_sonine1": r.Lambda_theory.get("1"),
-            "Lambda_sonine2": r.Lambda_theory.get("2"),
+            **{f"Lambda_sonine{o}": r.Lambda_theory.get(str(o)) for o in COMPARE_ORDERS},
             "gamma": r.gamma, "gamma_err": r.gamma_err, "gamma_theory": r.gamma_theory,
             "dlnT": r.dlnT, "lambda_grad_max": r.lambda_grad_max, "bulk_lo": r.bulk[0],
             "bulk_hi": r.bulk[1], "length": sc["geometry"]["length"],
