@@ -68,16 +68,19 @@ def reanalysed(sc: dict, runs: str, r: Any) -> dict:
 
 
 def _sliced(sc: dict, run_dir: Path, keep: int) -> tuple[dict, list[float]]:
-    from granseg.dsmc import checkpoint, slab_run
+    from granseg.dsmc import checkpoint
     from granseg.dsmc.scene import load_scene
+    from granseg.dsmc.slab.analysis import analyse
+    from granseg.dsmc.slab.setup import setup
+    from granseg.dsmc.slab.spec import spec_for
 
     scene = load_scene(sc)
-    su, spec = slab_run.setup(scene), slab_run.spec_for(scene)
+    su, spec = setup(scene), spec_for(scene)
     st = checkpoint.load(run_dir / "checkpoint.npz", scene.to_dict())
-    trace = slab_run.statistics(scene, su, spec, st, True).Lambda_trace  # whole production
+    trace = analyse(scene, su, spec, st, True).Lambda_trace  # whole production
     for k in ("acc_prof", "acc_tally", "acc_n"):
         st[k] = st[k][sc["budget"]["batches"] - keep:]
-    return slab_run.statistics(scene, su, spec, st, True).summary(), trace
+    return analyse(scene, su, spec, st, True).summary(), trace
 
 
 def start_memory(trace: list[float], since_start: float, duration: float, kept: float,

@@ -28,8 +28,7 @@ from types import SimpleNamespace
 from typing import Any, Callable, Iterable, Iterator, Mapping, Sequence
 
 from .scene import Scene, load_scene
-from .run import simulate
-from .statistics import Result
+from .dispatch import AnyResult, simulate
 
 #: Seconds to wait for a Dask scheduler before giving up with an OSError.
 SCHEDULER_CONNECT_TIMEOUT = 5.0
@@ -65,13 +64,13 @@ def digest(scene: "Scene | Mapping[str, Any]") -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def _run_point(scene: Scene, out: str | None, resume: bool, threads: int | None) -> Result:
+def _run_point(scene: Scene, out: str | None, resume: bool, threads: int | None) -> AnyResult:
     return simulate(scene, out=out, resume=resume, progress=False, threads=threads)
 
 
 def _completed(points: list[Scene], *, scheduler: Any = None, workers: int | None = None,
                out: str | None = None, resume: bool = False, progress: bool = True,
-               threads: int | None = None) -> Iterator[tuple[int, Result]]:
+               threads: int | None = None) -> Iterator[tuple[int, AnyResult]]:
     """(index, result) of every point as it finishes: serially, on local processes or on a
     Dask scheduler."""
     if not points:
@@ -99,7 +98,7 @@ def run_campaign(scenes: "Scene | str | Path | Mapping[str, Any] | Sequence[Any]
                  overrides: Mapping[str, Any] | None = None, scheduler: str | None = None,
                  workers: int | None = None, out: "str | Path | None" = None,
                  resume: bool = False, progress: bool = True,
-                 threads: int | None = None) -> list[Result]:
+                 threads: int | None = None) -> list[AnyResult]:
     """Run every point of `scenes`; results in point order.
 
     scheduler: a Dask scheduler address (``tcp://...``) or a distributed.Client; None runs
@@ -128,7 +127,7 @@ def _progress(futs: Iterable[cf.Future], enabled: bool) -> Iterator[cf.Future]:
 
 
 def _run_dask(points: list[Scene], scheduler: Any, out: str | None,
-              resume: bool, threads: int | None) -> list[Result]:
+              resume: bool, threads: int | None) -> list[AnyResult]:
     from distributed import Client
 
     client = scheduler if isinstance(scheduler, Client) else \
