@@ -140,3 +140,11 @@ def test_campaign_definitions_reproduce_the_stored_scenes():
     fig2 = {cmp.digest(s) for s in slab_fig2.campaign(
         [(w, a, a0, 0.0) for w in slab_fig2.OMEGAS for a, a0 in slab_fig2.ALPHAS]).scenes}
     assert len(fig2 & set(_stored("slab_fig2")["scenes"])) >= 8
+
+
+def test_campaign_on_two_local_processes_stores_the_rows_of_a_serial_run(tmp_path):
+    scenes = [TINY, cmp.vary(TINY, {"name": "tiny_light", "system": {"M": 0.5}})]
+    pool = _tiny_campaign(scenes).run(tmp_path / "a", tmp_path / "runs_a", workers=2)
+    serial = _tiny_campaign(scenes).run(tmp_path / "b", tmp_path / "runs_b", workers=1)
+    assert pool == serial  # same seeds, same numbers, in the campaign's order
+    assert pool[0]["gamma"] > 1 > pool[1]["gamma"]  # the heavier intruder is hotter

@@ -236,7 +236,8 @@ class Campaign:
     """Scenes (dicts), what one run's row holds, and where the rows are kept.
 
     row(scene, result) -> dict is the row of one run; arrange(rows) -> rows orders the run
-    rows (and adds columns that compare rows); derive(rows) -> rows computes the rows that
+    rows (and adds columns that compare rows; default: stored rows in their place, new ones
+    after them in the order of the scenes); derive(rows) -> rows computes the rows that
     combine runs (each with ``derived_from``: their digests; a stored one of the same inputs
     is kept as stored, stored ones of other keys are kept), sorted by derived_key; csv:
     which rows form the CSV ("runs" or "derived"); columns: the CSV's, or a function of its
@@ -280,22 +281,27 @@ class Campaign:
                 rows[d], scenes[d] = {**self.row(sc, done), "digest": d}, copy.deepcopy(dict(sc))
             elif not collect:
                 todo.append(sc)
-        points = self._write(store, rows, scenes)
+        # without arrange: stored rows keep their place, new ones follow in scene order
+        rank = {d: (0, i) for i, d in enumerate(rows)}
+        rank.update({digest(sc): (1, i) for i, sc in enumerate(self.scenes)
+                     if digest(sc) not in rank})
+        points = self._write(store, rows, scenes, rank)
         for i, res in _completed([load_scene(s) for s in todo], scheduler=scheduler,
                                  workers=workers, out=str(runs), resume=resume,
                                  progress=progress, threads=threads):
             sc, d = todo[i], digest(todo[i])
             rows[d], scenes[d] = {**self.row(sc, res), "digest": d}, copy.deepcopy(dict(sc))
             self.log(f"{sc.get('name', d)}: done")
-            points = self._write(store, rows, scenes)
+            points = self._write(store, rows, scenes, rank)
         return points
 
-    def _write(self, store: Store, rows: dict[str, dict], scenes: dict[str, Any]) -> list[dict]:
+    def _write(self, store: Store, rows: dict[str, dict], scenes: dict[str, Any],
+               rank: dict[str, tuple[int, int]]) -> list[dict]:
         now = store.load()  # rows another process stored meanwhile are kept
         rows.update({r["digest"]: r for r in now["points"]
                      if "digest" in r and r["digest"] not in rows})
         scenes.update({d: s for d, s in now["scenes"].items() if d not in scenes})
-        runs = list(rows.values())
+        runs = sorted(rows.values(), key=lambda r: rank.get(r["digest"], (2, 0)))
         if self.arrange is not None:
             runs = self.arrange(runs)
         old = [r for r in now["points"] if "derived_from" in r]
