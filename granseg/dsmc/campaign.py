@@ -291,7 +291,9 @@ class Campaign:
                                  progress=progress, threads=threads):
             sc, d = todo[i], digest(todo[i])
             rows[d], scenes[d] = {**self.row(sc, res), "digest": d}, copy.deepcopy(dict(sc))
-            self.log(f"{sc.get('name', d)}: done")
+            self.log(f"{sc.get('name', d)}: " + ", ".join(
+                f"{k} = {rows[d][k]:.5g}" for k in ("Lambda", "Lambda_err", "gamma", "D0_star")
+                if isinstance(rows[d].get(k), float)))
             points = self._write(store, rows, scenes, rank)
         return points
 
