@@ -240,14 +240,13 @@ class Campaign:
     after them in the order of the scenes); derive(rows) -> rows computes the rows that
     combine runs (each with ``derived_from``: their digests; a stored one of the same inputs
     is kept as stored, stored ones of other keys are kept), sorted by derived_key; csv:
-    which rows form the CSV ("runs" or "derived"); columns: the CSV's, or a function of its
-    rows."""
+    which rows form the CSV ("runs" or "derived"), columns its columns (none: JSON only)."""
 
     stem: str
     description: str
     scenes: Sequence[Mapping[str, Any]]
     row: Callable[[Mapping[str, Any], Any], dict]
-    columns: "Sequence[str] | Callable[[list[dict]], Sequence[str]]" = ()
+    columns: Sequence[str] = ()
     cell: Callable[[Any], Any] = plain
     arrange: Callable[[list[dict]], list[dict]] | None = None
     derive: Callable[[list[dict]], list[dict]] | None = None
@@ -256,8 +255,7 @@ class Campaign:
     log: Callable[[str], None] = field(default=lambda s: print(s, flush=True))
 
     def store(self, data: "str | Path") -> Store:
-        return Store(Path(data) / self.stem, () if callable(self.columns) else self.columns,
-                     self.cell)
+        return Store(Path(data) / self.stem, self.columns, self.cell)
 
     def run(self, data: "str | Path", runs: "str | Path", *, resume: bool = False,
             collect: bool = False, workers: int | None = 1, scheduler: Any = None,
@@ -317,8 +315,6 @@ class Campaign:
         used = {d for r in points for d in ([r["digest"]] if "digest" in r
                                            else r.get("derived_from", []))}
         table = derived_rows if self.csv == "derived" else runs
-        if callable(self.columns):
-            store = Store(store.stem, self.columns(table), self.cell)
         store.write(self.description, {d: s for d, s in scenes.items() if d in used}, points,
                     table)
         return points
