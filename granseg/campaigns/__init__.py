@@ -1,6 +1,8 @@
-"""The campaigns that make granseg/data/: each module holds one campaign's scenes (a base
-scene and its variations, as data), the row of one run and the table's columns, and
-returns a granseg.dsmc.campaign.Campaign; the tools in tools/ are their command lines.
+"""The campaigns that make granseg/data/, as data: each module holds one campaign's scenes (a
+base scene and its variations, granseg.dsmc.campaign.vary), and for a campaign with one run
+per row the row of one run, the table's columns and its Campaign. The tools in tools/ are
+their command lines; the combined campaigns' analyses (fits across runs, the conductivity's
+parts) are the row builders of their tools.
 
     homogeneous   paper_points (fig n2, mu2, mu15), disk_points (d = 2)
     slab          slab_fig2 (fig2, and its gravity series), enskog_fig3 (fig3),
@@ -8,6 +10,6 @@ returns a granseg.dsmc.campaign.Campaign; the tools in tools/ are their command 
     combined      slab_diffusion, enskog_diffusion (D*, D^T* from Lambda(g*) and D0*),
                   enskog_fourier (the Enskog slab's conductivity, variant by variant)
 
-Figures read the stored data (granseg.dsmc.campaign.load_points) and take the scenes of
-their live "fast" budget from here.
+Figures read the stored data (granseg.dsmc.campaign.load_points, or the CSVs) and take the
+scenes of their live "fast" budget from here.
 """
