@@ -45,42 +45,21 @@ COLUMNS = ("phi", "phi_bulk", "phi_bulk_spread", "omega", "M", "alpha", "points"
 
 def reanalysed(sc: dict, runs: str, r: Any) -> dict:
     """The finished slab run's statistics over the last ANALYSED[phi] of its production,
-    recomputed from its checkpoint (which keeps every batch's accumulators) by the current
-    estimators (Lambda_trace_all: the whole production's); wall_time and kernel from the
-    run's result."""
+    recomputed from its checkpoint by the current estimators (granseg.dsmc.reanalyse;
+    Lambda_trace_all: the whole production's trace)."""
+    from granseg.dsmc import reanalyse
     from granseg.dsmc.scene import load_scene
 
     b = sc["budget"]
     keep = round(b["batches"] * ANALYSED[sc["system"]["phi"]] / b["duration"])
     run_dir = Path(runs) / load_scene(sc).label()
-    try:
-        from granseg.dsmc import reanalyse
-    except ImportError:  # before the simulator's public re-analysis
-        out, trace = _sliced(sc, run_dir, keep)
-    else:
-        trace = list(reanalyse(run_dir).Lambda_trace)
-        out = reanalyse(run_dir, last_batches=keep).summary()
+    trace = list(reanalyse(run_dir).Lambda_trace)
+    out = reanalyse(run_dir, last_batches=keep).summary()
     out.update(wall_time=r.wall_time, kernel=r.kernel, Lambda_trace_all=trace)
     out["start_memory"], out["start_memory_err"] = start_memory(
         trace, b["equilibration"] / 2, b["duration"], keep / b["batches"],
         out["Lambda_tau_mode"])
     return out
-
-
-def _sliced(sc: dict, run_dir: Path, keep: int) -> tuple[dict, list[float]]:
-    from granseg.dsmc import checkpoint
-    from granseg.dsmc.scene import load_scene
-    from granseg.dsmc.slab.analysis import analyse
-    from granseg.dsmc.slab.setup import setup
-    from granseg.dsmc.slab.spec import spec_for
-
-    scene = load_scene(sc)
-    su, spec = setup(scene), spec_for(scene)
-    st = checkpoint.load(run_dir / "checkpoint.npz", scene.to_dict())
-    trace = analyse(scene, su, spec, st, True).Lambda_trace  # whole production
-    for k in ("acc_prof", "acc_tally", "acc_n"):
-        st[k] = st[k][sc["budget"]["batches"] - keep:]
-    return analyse(scene, su, spec, st, True).summary(), trace
 
 
 def start_memory(trace: list[float], since_start: float, duration: float, kept: float,
