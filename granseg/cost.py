@@ -35,6 +35,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import chain
+from .campaigns.cost_ladder import rung_scene, slab_scene
 from .coefficients import coefficients_and_lambda
 
 #: Built-in scenes: the point where the Sonine orders differ most for D0* (dense, light
@@ -164,30 +165,6 @@ def theory(point: dict[str, Any], vector_points: int = 20000) -> list[dict[str, 
 
 # ---------------------------------------------------------------------------- DSMC
 
-def msd_window(point: dict[str, Any]) -> tuple[float, float]:
-    """(msd_fit_from, msd_segment) for this intruder: the fit starts after >= 8 velocity
-    relaxation times 1/(nu nu_D*) ((n4); docs/DSMC.md) and the segment is 3x that."""
-    _, v = chain.evaluate(point["d"], point["M"], point["omega"], point["phi"], point["alpha"],
-                          point["alpha0"], 0.0, 1)
-    fit = max(0.5, round(8.0 / float(v["nu_D_star"]) * 4) / 4)
-    return fit, 3.0 * fit
-
-
-def rung_scene(point: dict[str, Any], rung: Rung, name: str, seed: int) -> dict[str, Any]:
-    """The scene dict of one rung (a new seed per rung: the rungs are independent)."""
-    fit, seg = msd_window(point)
-    system = {k: point[k] for k in ("d", "M", "omega", "phi", "alpha")}
-    if point["alpha0"] is not None:
-        system["alpha0"] = point["alpha0"]
-    return {"name": f"cost_{name}_{rung.key}", "system": system,
-            "observables": {"gamma": True, "D0": True, "cooling_rate": False, "a2": False,
-                            "msd_segment": seg, "msd_fit_from": fit, "subensembles": 16},
-            "budget": {"particles": rung.particles, "intruders": rung.particles, "dt": rung.dt,
-                       "sample_every": 0.25, "equilibration": 5.0,
-                       "duration": rung.segments * seg, "seed": seed, "batches": 10,
-                       "checkpoint_every": 30.0}}
-
-
 class Ledger:
     """OUT/runs/<scene>/ledger.json: {rung key: {scene, seconds, result}}, rewritten
     atomically after every rung."""
@@ -285,23 +262,8 @@ def compare(rows: list[dict[str, Any]]) -> None:
 # ---------------------------------------------------------------------------- slab
 #: The slab ladder for Lambda (phi = 0 only: the dilute slab): (gas particles = intruders,
 #: production duration in 1/nu), x4 in production cost per rung, on the geometry and
-#: equilibration of the fig2 slab runs (granseg.campaigns.slab_fig2).
+#: equilibration of the fig2 slab runs (scenes: granseg.campaigns.cost_ladder).
 SLAB_RUNGS = ((1500, 25.0), (3000, 50.0), (6000, 100.0))
-
-
-def slab_scene(point: dict[str, Any], particles: int, duration: float, name: str) -> dict[str, Any] | None:
-    """The slab scene of one Lambda rung at the point, or None where the slab cannot run it
-    (phi > 0 needs the Enskog slab; g* != 0 is set by a field, not by the point)."""
-    if point["phi"] != 0.0 or point["gstar"] != 0.0 or point["d"] != 3:
-        return None
-    from .campaigns.slab_fig2 import scene_for
-
-    a0 = point["alpha"] if point["alpha0"] is None else point["alpha0"]
-    sc = scene_for(point["omega"], point["alpha"], a0, 0.0, "fast", 500 + particles // 100)
-    sc["system"]["M"] = point["M"]
-    sc["name"] = f"cost_{name}_slab_N{particles}_t{duration:g}"
-    sc["budget"].update(particles=particles, intruders=particles, duration=duration)
-    return sc
 
 
 def slab(point: dict[str, Any], name: str, root: Path, quick: bool,

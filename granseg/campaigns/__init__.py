@@ -9,6 +9,7 @@ parts) are the row builders of their tools.
                   slab_checks (the slab's checks 3, 5, 6)
     combined      slab_diffusion, enskog_diffusion (D*, D^T* from Lambda(g*) and D0*),
                   enskog_fourier (the Enskog slab's conductivity, variant by variant)
+    cost          cost_ladder (the scenes of ``granseg cost``; no stored data)
 
 Figures read the stored data (granseg.dsmc.campaign.load_points, or the CSVs) and take the
 scenes of their live "fast" budget from here.
