@@ -171,10 +171,9 @@ def check_of(scene: dict) -> str:
 
 
 def row(scene: dict, r: Any) -> dict:
-    sy = scene["system"]
+    sy = {k: scene["system"][k] for k in ("M", "omega", "alpha", "alpha0")}
     g = r.gstar if math.isfinite(r.gstar) else 0.0
-    return {"check": check_of(scene), "name": scene["name"],
-            **{k: sy[k] for k in ("M", "omega", "alpha", "alpha0")},
+    return {"check": check_of(scene), "name": scene["name"], **sy,
             "T_bottom": scene["walls"]["T_bottom"], "T_top": scene["walls"]["T_top"],
             "g": scene["field"]["g"], "start": scene["geometry"]["intruder_start_lambda"],
             "Lambda": r.Lambda, "Lambda_err": r.Lambda_err, "status": r.Lambda_status,
