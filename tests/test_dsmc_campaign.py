@@ -148,3 +148,16 @@ def test_campaign_on_two_local_processes_stores_the_rows_of_a_serial_run(tmp_pat
     serial = _tiny_campaign(scenes).run(tmp_path / "b", tmp_path / "runs_b", workers=1)
     assert pool == serial  # same seeds, same numbers, in the campaign's order
     assert pool[0]["gamma"] > 1 > pool[1]["gamma"]  # the heavier intruder is hotter
+
+
+def test_campaign_points_of_a_toml_sweep(tmp_path):
+    """A TOML with [sweep] is one campaign point per value, each stored under its digest."""
+    toml = tmp_path / "tiny.toml"
+    toml.write_text('name = "tiny_sweep"\n[system]\nd = 3\nomega = 2.0\nphi = 0.2\nalpha = 0.8\n'
+                    '[observables]\nD0 = false\n[budget]\nparticles = 400\nintruders = 400\n'
+                    'duration = 0.5\nequilibration = 0.25\nseed = 3\n[sweep]\nM = [0.5, 2.0]\n')
+    c = _tiny_campaign([toml])
+    assert [p["system"]["M"] for p in c.points()] == [0.5, 2.0]
+    rows = c.run(tmp_path / "data", tmp_path / "runs")
+    assert [r["digest"] for r in rows] == [cmp.digest(p) for p in c.points()]
+    assert rows[0]["gamma"] < 1 < rows[1]["gamma"]  # the heavier intruder is hotter

@@ -233,7 +233,8 @@ def finished_result(scene: "Scene | Mapping[str, Any]", runs: "str | Path") -> A
 
 @dataclass
 class Campaign:
-    """Scenes (dicts), what one run's row holds, and where the rows are kept.
+    """Scenes (dicts: a base scene plus variations; or paths, built-in names, TOMLs with
+    [sweep]), what one run's row holds, and where the rows are kept.
 
     row(scene, result) -> dict is the row of one run; arrange(rows) -> rows orders the run
     rows (and adds columns that compare rows; default: stored rows in their place, new ones
@@ -244,7 +245,7 @@ class Campaign:
 
     stem: str
     description: str
-    scenes: Sequence[Mapping[str, Any]]
+    scenes: Sequence[Any]
     row: Callable[[Mapping[str, Any], Any], dict]
     columns: Sequence[str] = ()
     cell: Callable[[Any], Any] = plain
@@ -256,6 +257,18 @@ class Campaign:
 
     def store(self, data: "str | Path") -> Store:
         return Store(Path(data) / self.stem, self.columns, self.cell)
+
+    def points(self) -> list[dict[str, Any]]:
+        """The single-point scenes as dicts: a dict without a sweep as given (so the store
+        keeps it as written), anything else (a path, a built-in name, a TOML with [sweep])
+        as the validated points of its sweep."""
+        out: list[dict[str, Any]] = []
+        for sc in self.scenes:
+            if isinstance(sc, Mapping) and "sweep" not in sc:
+                out.append(dict(sc))
+            else:
+                out.extend(p.to_dict() for p in expand(sc))
+        return out
 
     def run(self, data: "str | Path", runs: "str | Path", *, resume: bool = False,
             collect: bool = False, workers: int | None = 1, scheduler: Any = None,
@@ -270,7 +283,8 @@ class Campaign:
         rows = {r["digest"]: r for r in old["points"] if "digest" in r}
         scenes = dict(old["scenes"])
         todo = []
-        for sc in self.scenes:
+        points = self.points()
+        for sc in points:
             d = digest(sc)
             if d in rows:
                 continue
@@ -281,7 +295,7 @@ class Campaign:
                 todo.append(sc)
         # without arrange: stored rows keep their place, new ones follow in scene order
         rank = {d: (0, i) for i, d in enumerate(rows)}
-        rank.update({digest(sc): (1, i) for i, sc in enumerate(self.scenes)
+        rank.update({digest(sc): (1, i) for i, sc in enumerate(points)
                      if digest(sc) not in rank})
         points = self._write(store, rows, scenes, rank)
         for i, res in _completed([load_scene(s) for s in todo], scheduler=scheduler,
