@@ -251,11 +251,11 @@ def slab_rate(n: int, seconds: float, raw: dict | None = None) -> float:
     """Collisions per CPU-second of the slab kernel at the fig2 point omega = 1.6 (the
     shipped geometry: L = 50 mean free paths, 250 cells, walls 0.8/0.25, dt = 0.025/nu),
     or at the slab scene raw."""
+    from granseg.campaigns.slab_fig2 import scene_for
     from granseg.dsmc.kernels import load as load_kernel
     from granseg.dsmc.slab import setup as sr
     from granseg.dsmc.slab.layout import TALLY
     from granseg.dsmc.slab.spec import spec_for as slab_spec
-    from granseg.figures.slab_lambda import scene_for
 
     raw = raw or scene_for(1.6, 0.7, 0.7, 0.0, "long", 1)
     raw["budget"].update(particles=n, intruders=n)
@@ -343,7 +343,7 @@ def main(argv=None) -> int:
         print(f"{'homogeneous kernel, dilute, omega = 1.6, M = omega^3':55s} {h:14.3g}")
         print(f"{'slab kernel, same point (dt = 0.025/nu, 250 cells)':55s} {sl:14.3g} "
               f"{'':13s} {sl / h:7.2f} (slab / homogeneous)")
-        from granseg.figures.enskog_fig3 import scene_for as enskog_scene
+        from granseg.campaigns.enskog_fig3 import scene_for as enskog_scene
         dense = {"system": {"d": 3, "M": 2.5, "omega": 2.0, "phi": 0.1, "alpha": 0.8},
                  "budget": {"particles": args.particles, "intruders": args.particles}}
         hd = kernel_rate(dense, args.seconds)
