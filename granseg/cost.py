@@ -40,13 +40,13 @@ from .coefficients import coefficients_and_lambda
 
 #: Built-in scenes: the point where the Sonine orders differ most for D0* (dense, light
 #: intruder) and the fig2 peak of Lambda (phi = 0, g* = 0, alpha = alpha0 = 0.7,
-#: sigma0/sigma = 1.6, M = omega^3: docs/FINDINGS.md F4).
+#: sigma0/sigma = 1.6, M = omega^3: docs/findings/F4.md).
 SCENES: dict[str, dict[str, Any]] = {
     "sonine-gap": dict(d=3, M=0.125, omega=2.0, phi=0.2, alpha=0.5, alpha0=None, gstar=0.0),
     "fig2-peak": dict(d=3, M=1.6 ** 3, omega=1.6, phi=0.0, alpha=0.7, alpha0=0.7, gstar=0.0),
 }
 THEORY_FIELDS = ("D0_star", "D_star", "DT_star", "Lambda")
-DT_REF = 2.5e-4  # the paper's time step (1/nu); docs/FINDINGS.md F5
+DT_REF = 2.5e-4  # the paper's time step (1/nu); docs/findings/F5.md
 
 
 @dataclass(frozen=True)

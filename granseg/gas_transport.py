@@ -83,6 +83,6 @@ def enskog_conductivity(phi: np.ndarray) -> np.ndarray:
 
     Exact Enskog theory (up to K's 2e-5) at first order in the gradients. A Fourier flow at
     lambda |d ln T/dz| = eps carries a flux of relative order eps^2 below it: 0.6 % (dilute)
-    and 1.2 % (phi = 0.1) at eps = 0.075 (docs/FINDINGS.md F16)."""
+    and 1.2 % (phi = 0.1) at eps = 0.075 (docs/findings/F16.md)."""
     kinetic, collisional = enskog_conductivity_parts(phi)
     return kinetic + collisional

@@ -7,7 +7,7 @@ replicas the coverage scatters by +-0.085 and chi^2/dof by about +-0.3, hence th
 coverage in [0.55, 0.80] and 0.4 < chi^2/dof < 2. The reference is a run 20x longer at the
 same particle number and time step (so a finite-N or time-step bias does not enter; those are
 measured separately by ``granseg cost``). The fast test runs one point, the slow one two,
-with the statistics of docs/FINDINGS.md F2 (which also lists the numbers before the fix).
+with the statistics of docs/findings/F2.md (which also lists the numbers before the fix).
 """
 from __future__ import annotations
 

@@ -401,7 +401,7 @@ def test_fourier_flow_conductivity_and_wall_heat(phi, N, dt, excluded):
     temperature profile, at the local phi(z) and chi(z) (SlabResult.kappa_enskog_ratio), is
     the Enskog value (enskog_conductivity: first order in the gradients) within 3.5 errors
     (errors < 5 %; at this gradient the flux lies ~1.2 % below first order, 0.6 % in the
-    dilute gas, docs/FINDINGS.md F16, far below this resolution), and the alternative without
+    dilute gas, docs/findings/F16.md, far below this resolution), and the alternative without
     (part of) the collisional transfer is excluded by > 3.5 errors. Energy bookkeeping: the
     energy the bottom wall gives, the energy the top wall takes and the energy crossing the
     bulk planes (kinetic + collisional) per unit area and time agree to within the bound on
@@ -437,7 +437,7 @@ def test_fourier_flow_conductivity_long(phi, N, dt):
     of the default test (lambda |d ln T/dz| <= 0.075) the flux is 0.6 +- 0.15 % (dilute)
     and 1.2 +- 0.1 % (phi = 0.1) below first order, at half that gradient (this slab,
     <= 0.042) it is not resolved (dilute 1.000 +- 0.005, 0.999 +- 0.004):
-    docs/FINDINGS.md F16, tools/enskog_fourier. Measured at seed 41: 1.0038 +- 0.0101
+    docs/findings/F16.md, tools/enskog_fourier. Measured at seed 41: 1.0038 +- 0.0101
     (phi = 0.1), 0.9959 +- 0.0070 (phi = 0.2)."""
     r = fourier(phi, N, dt, 200.0, seed=41, length=40.0, equilibration=30.0)
     ratio, err = r.kappa_enskog_ratio, r.kappa_enskog_ratio_err
@@ -455,7 +455,7 @@ def test_null_mechanically_equivalent_intruders_phi_01():
     sigma < 0.07 (the fig3 Lambdas are 0.1-1), gamma = 1 within 3.5 sigma. (The walls' strong
     gradient spreads phi(z) over ~0.05-0.17: Lambda = 0 holds at every phi.) 120/nu of
     production: with errors that see the profile's slowest mode (15.5/nu here) the former
-    40/nu gave sigma = 0.081 and 80/nu 0.0709 (docs/FINDINGS.md F24)."""
+    40/nu gave sigma = 0.081 and 80/nu 0.0709 (docs/findings/F24.md)."""
     r = _null_run(21, duration=120.0)
     assert r.Lambda_status == "measured", r.Lambda_status
     assert r.Lambda_err < 0.07
@@ -473,7 +473,7 @@ def _null_run(seed: int, duration: float = 40.0):
 
 @pytest.mark.slow
 def test_null_replicas_scatter_is_described_by_the_errors():
-    """(4) replicated (docs/FINDINGS.md F18; ~2 CPU-min): eight seeds of the null scene at
+    """(4) replicated (docs/findings/F18.md; ~2 CPU-min): eight seeds of the null scene at
     its former 40/nu. With the former re-blocked jackknife their scatter was 1.75x the rms
     quoted error. With the correlated-mean errors (slowest-mode floor) the scatter over the
     rms error is 1 within 0.5 (the sampling band of 8 replicas at ~2 sigma; chi2/dof is
@@ -572,7 +572,7 @@ def test_mass_only_tracer_equilibrium_in_a_stratified_gas():
     excess chemical potential, so n0/n ~ exp(-(M - 1) g z/T) exactly, whatever the equation
     of state (the Enskog-Lorentz operator of two Maxwellians at one T is mass-independent).
     The fitted slope of ln(n0/n) over -(M - 1) g/T is 1 within 0.075 (4x the scatter of
-    replicas at this budget, 0.018: docs/FINDINGS.md F17), the tracer's T0/T = 1 within 0.02
+    replicas at this budget, 0.018: docs/findings/F17.md), the tracer's T0/T = 1 within 0.02
     (scatter 0.004). A mass-dependent error of the intruder-gas collisions, of gravity or of
     the walls on the tracers moves either."""
     from tools.enskog_tracer_equilibrium import analyse, scene

@@ -1,6 +1,6 @@
 """The qualitative claims of the paper's figures (docs/THEORY.md, "Figures"), asserted on the computed curves.
 
-Where the computation contradicts a claim, docs/FINDINGS.md records the evidence and the test
+Where the computation contradicts a claim, docs/findings/ records the evidence and the test
 asserts what is true, with the paper's sentence quoted next to it.
 """
 import csv
@@ -58,15 +58,15 @@ def test_fig3_dgamma_matters_little_only_at_moderate_size_ratios(dias):
     range of diameter ratios studied.' (The paper gives no number.)
 
     Computed: true within 5 % for omega <= 1.8 only; the curves part by ~19 % in M at omega = 3
-    and ~24 % at omega = 5 (docs/FINDINGS.md, F1).
+    and ~24 % at omega = 5 (docs/findings/F1.md).
 
     REGRESSION GUARDS of our own computed values, not thresholds from the paper or any outside
     source: the computed relative differences are +4.3 % at omega = 1.8 (guard < 5 %), +18.9 %
-    at omega = 3 (guard > 15 %) and +23.8 % at omega = 5 (guard > 20 %); docs/FINDINGS.md F1
+    at omega = 3 (guard > 15 %) and +23.8 % at omega = 5 (guard > 20 %); docs/findings/F1.md
     records them (table: +19 %, +24 %)."""
     d = dias["fig3"]
     rel = {w: lowest(d[S1_NODG], w) / lowest(d[S1], w) - 1 for w in (0.8, 1.2, 1.5, 1.8, 3.0, 5.0)}
-    # regression guards of the computed values (FINDINGS F1), not the paper's claim:
+    # regression guards of the computed values (docs/findings/F1.md), not the paper's claim:
     assert all(abs(rel[w]) < 0.05 for w in (0.8, 1.2, 1.5, 1.8))  # computed max 4.3 % (omega 1.8)
     assert rel[3.0] > 0.15 and rel[5.0] > 0.20  # computed 18.9 % and 23.8 %
 
@@ -113,11 +113,11 @@ def test_fig5_curves_collapse(dias):
     REGRESSION GUARDS of our own computed spread (max - min)/min of the boundary M, not
     thresholds from the paper or any outside source: computed 0.99 % at omega = 3.5 (guard < 1 %
     for omega <= 3.5) and 1.23 % at omega = 5 (guard < 1.5 % over the whole window); recorded in
-    docs/FINDINGS.md F3."""
+    docs/findings/F3.md."""
     d = dias["fig5"]
     inner, _ = phase.boundary_spread(d, np.linspace(0.5, 3.5, 13))
     whole, _ = phase.boundary_spread(d, np.linspace(0.5, 5.0, 19))
-    # regression guards of the computed 0.99 % and 1.23 % (FINDINGS F3), not the paper's claim:
+    # regression guards of the computed 0.99 % and 1.23 % (docs/findings/F3.md), not the paper's claim:
     assert inner < 0.01 and whole < 0.015
     assert len(d) == 3
 
@@ -166,7 +166,7 @@ def test_mu_first_sonine_underestimates_d0_of_light_intruders(M):
     intruder is lighter than gas particles. In this case, the first Sonine approximation
     underestimates the kinetic diffusion coefficient.' True of D0* itself at every alpha; but the
     absolute gap is largest at alpha = 1, so in the plotted ratio D0(alpha)/D0(1) the first Sonine
-    lies *above* the second (FINDINGS.md, F2)."""
+    lies *above* the second (docs/findings/F2.md)."""
     alpha = np.linspace(0.5, 1.0, 11)
     d1 = granseg.coefficients(3, M, 2.0, 0.2, alpha, order=1).D0_star
     d2 = granseg.coefficients(3, M, 2.0, 0.2, alpha, order=2).D0_star
@@ -183,10 +183,10 @@ def test_mu_heavy_intruder_sonine_orders_indistinguishable():
 
     REGRESSION GUARD of our own computed value, not a threshold from the paper or any outside
     source: max |ratio[1]/ratio[2] - 1| over alpha in [0.5, 1] at M = 2 is computed as 1.6 %
-    (at alpha = 0.5: 1.4659 vs 1.4423); guard < 2.5 %. Recorded in docs/FINDINGS.md F2."""
+    (at alpha = 0.5: 1.4659 vs 1.4423); guard < 2.5 %. Recorded in docs/findings/F2.md."""
     alpha = np.linspace(0.5, 1.0, 11)
     r1, r2 = diffusion.d0_ratio(2.0, alpha, 1), diffusion.d0_ratio(2.0, alpha, 2)
-    # regression guard of the computed 1.6 % (FINDINGS F2), not the paper's claim:
+    # regression guard of the computed 1.6 % (docs/findings/F2.md), not the paper's claim:
     assert np.max(np.abs(r1 / r2 - 1)) < 0.025
 
 

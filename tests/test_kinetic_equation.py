@@ -156,8 +156,8 @@ def test_consistent_contact_point_closed_form(dim, ph, w):
 
 def test_consistent_contact_point_known_values():
     """c* = 1/2 at omega = 1 (one-component Enskog); 0.6958 at omega = 2, phi = 0.1 (the
-    value the Enskog slab DSMC uses, granseg.dsmc.enskog_slab.contact0_consistent, imported
-    where it exists); the dilute limit 2 w^2 (2w + 3)/((1 + w)^2 (4w + 1)) (from the closed form)."""
+    value the Enskog slab DSMC uses, granseg.dsmc.slab.enskog.contact0_consistent); the
+    dilute limit 2 w^2 (2w + 3)/((1 + w)^2 (4w + 1)) (from the closed form)."""
     cs = cr.consistent_contact_closed(3)
     assert float(cs.subs({phi: 0.3, omega: 1})) == pytest.approx(0.5, abs=1e-15)
     c2 = float(cs.subs({phi: 0.1, omega: 2}))
@@ -166,16 +166,9 @@ def test_consistent_contact_point_known_values():
     # near the geometric point of contact sigma0/(2 sigma12) = omega/(1 + omega), not the midpoint:
     near = sp.limit(cs, phi, 0) - omega / (1 + omega)
     assert sp.simplify(near - omega * (omega - 1) / ((1 + omega) ** 2 * (4 * omega + 1))) == 0
-    try:
-        from granseg.dsmc.enskog_slab import contact0_consistent
-    except ImportError:
-        try:
-            from granseg.dsmc.slab.enskog import contact0_consistent  # type: ignore
-        except ImportError:
-            contact0_consistent = None
-    if contact0_consistent is not None:
-        for ph, w in ((0.1, 2.0), (0.2, 2.0), (0.3, 3.0)):
-            assert contact0_consistent(3, ph, w) == pytest.approx(float(cs.subs({phi: ph, omega: w})), abs=1e-12)
+    from granseg.dsmc.slab.enskog import contact0_consistent
+    for ph, w in ((0.1, 2.0), (0.2, 2.0), (0.3, 3.0)):
+        assert contact0_consistent(3, ph, w) == pytest.approx(float(cs.subs({phi: ph, omega: w})), abs=1e-12)
 
 
 # --------------------------------------------------------------------------------------

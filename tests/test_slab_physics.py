@@ -46,7 +46,7 @@ def test_periodic_box_equals_homogeneous_dsmc(d):
     count is ~1e6, the frequencies fluctuate with T by less than 0.3 %). Both at small time
     steps: each scheme's gamma has its own O(dt) error (about -0.5 % for the homogeneous
     kernel's gas-then-intruder order and +0.5 % for the slab's interleaved one at
-    dt = 0.02/nu, docs/FINDINGS.md), which cancel neither here nor in general."""
+    dt = 0.02/nu, docs/findings/F10.md), which cancel neither here nor in general."""
     sy = {"d": d, "M": 2.0, "omega": 1.3, "alpha": 0.7, "phi": 0.0}
     box = simulate(scene("box", sy, {"kind": "periodic", "length": 10.0, "cells": 30},
                          {"particles": 4000, "intruders": 4000, "equilibration": 5.0,

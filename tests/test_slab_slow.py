@@ -7,7 +7,7 @@
     cell-size error is ~ (32/(225 pi))(dz/lambda)^2 (Alexander, Garcia & Alder 1998), 0.2 % at
     dz = lambda/5 (cold side; the in-cell transfer it comes from is seen at that size as the
     cell sample's flux falling 0.5 % short of the crossings at dz = lambda/3, 0.1 % at
-    lambda/6: docs/FINDINGS.md F16), the time-step error ~0.1 % at c dt/lambda = 0.1.
+    lambda/6: docs/findings/F16.md), the time-step error ~0.1 % at c dt/lambda = 0.1.
 (3) Elastic light tracer, no thermostat, from two starting profiles either side of the
     answer (Lambda_start = 0 and 2 Lambda[6]): both end at the converged Sonine value (order 6,
     the classical rigid-sphere tracer value), with errors small enough to exclude the second

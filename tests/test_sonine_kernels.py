@@ -120,7 +120,7 @@ def test_default_order_is_the_lowest_converged_to_one_percent():
 
 
 def test_fig3_boundary_settles_from_the_second_order_on():
-    """Regression guard of the study's finding (docs/FINDINGS.md F12): at phi = 0.1, alpha = 0.8,
+    """Regression guard of the study's finding (docs/findings/F12.md): at phi = 0.1, alpha = 0.8,
     g* = 0, omega = 2 the first-order boundary M = 4.68 moves to 1.615 at N = 2, and every later
     order moves it by less than 0.5 %, by less each time from N = 3 on."""
     from granseg.figures.convergence import fig3_boundary

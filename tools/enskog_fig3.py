@@ -4,7 +4,7 @@
                                 [--data DIR] [--resume] [--points 2:2.5,3:5,...] [--workers K]
 
 Scenes and rows: granseg.campaigns.enskog_fig3 (the slab with local energy balance and
-spatial Enskog collisions, granseg.dsmc.enskog_slab); the first-vs-last-third test reports
+spatial Enskog collisions, granseg.dsmc.slab.enskog); the first-vs-last-third test reports
 points that have not relaxed. Results of the long budgets go to
 granseg/data/enskog_fig3.{csv,json} after every point (scenes, seeds; stored points of
 other scenes are kept, a stored scene is not re-run); the fast budget writes under --runs.

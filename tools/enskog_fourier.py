@@ -1,5 +1,5 @@
 """Bisection of the Enskog slab's elastic Fourier-flow conductivity (check 3 of
-tests/test_enskog_slab.py; docs/FINDINGS.md F16): the long check's run with one knob changed
+tests/test_enskog_slab.py; docs/findings/F16.md): the long check's run with one knob changed
 at a time.
 
     python -m tools.enskog_fourier [--variants base,dilute,...] [--data DIR] [--runs DIR]
@@ -50,7 +50,7 @@ MARGINS = (3.0, 4.5, 6.0, 9.0)
 def ratio_over(pr: dict[str, np.ndarray], phi_ref: float, cells: np.ndarray, dz: float,
                flux: str = "total") -> tuple[float, float]:
     """Measured over Enskog conductivity between the first and last of the given cells
-    (as enskog_slab.conductivity_ratio), with the error propagated from the two end cells'
+    (as granseg.dsmc.slab.enskog.conductivity_ratio), with the error propagated from the two end cells'
     temperatures; flux "total" (planes), "kinetic" (q_snapshot against the kinetic part) or
     "collisional" (the difference against the collisional parts)."""
     from granseg.gas_transport import enskog_conductivity_parts

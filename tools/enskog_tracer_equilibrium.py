@@ -1,5 +1,5 @@
 """A tracer in a stratified elastic gas at rest: its measured profile against the
-equilibrium of the Enskog-Lorentz equation the slab simulates (docs/FINDINGS.md F17).
+equilibrium of the Enskog-Lorentz equation the slab simulates (docs/findings/F17.md).
 
     python -m tools.enskog_tracer_equilibrium [--phi 0.1] [--g 0.3] [--omega 2] [--M 1]
         [--contact0 0.5|consistent] [--length 10] [--dilute] [--dt 0.01]
@@ -9,7 +9,7 @@ equilibrium of the Enskog-Lorentz equation the slab simulates (docs/FINDINGS.md 
 Walls at T = 1/2, gravity g along -z, no thermostat. At equilibrium the tracer's
 collisions with the gas balance its weight and its density gradient:
 d ln n0/dz = -M g/T - K (chi0 + c0 phi dchi0/dphi) d ln n/dz, K = 2^d phi ((1 + omega)/2)^d,
-c0 the contact rule (granseg.dsmc.enskog_slab); K = 0 in the dilute slab (--dilute).
+c0 the contact rule (granseg.dsmc.slab.enskog); K = 0 in the dilute slab (--dilute).
 Printed, over the bulk (2 sigma12 from each wall):
 
 * theory ratio: the fitted ratio of the measured ln(n0/n) to that prediction integrated

@@ -3,7 +3,7 @@
 For each stored DSMC point (granseg/data/dsmc_paper_points.csv: d = 3, omega = 2, phi = 0.2)
 prints DSMC/D0*[N] - 1 for N = 1 ... N_max at the theory gamma of (n4.1) (the paper's
 comparison), the N_max gap in standard errors, and the N = 2 and N_max gaps at the measured
-gamma (which separates the gamma error from the Sonine truncation). docs/FINDINGS.md F6.
+gamma (which separates the gamma error from the Sonine truncation). docs/findings/F11.md.
 """
 from __future__ import annotations
 

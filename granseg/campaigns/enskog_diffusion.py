@@ -24,10 +24,10 @@ DT = {0.1: 0.02, 0.2: 0.015}
 EQUILIBRATION = {0.1: 240.0, 0.2: 360.0}
 #: Production (1/nu) in BATCHES batches: with 4000 tracers Lambda fluctuates by ~0.11 over
 #: windows of 50/nu (the slowest mode's shot noise, correlated over ~tau), so a point needs
-#: ~10 tau for |error| ~ 0.04 (docs/FINDINGS.md F19, F18). phi = 0.2: the first 600/nu (40
+#: ~10 tau for |error| ~ 0.04 (docs/findings/F19.md, F18.md). phi = 0.2: the first 600/nu (40
 #: batches) were run first and did not relax (F19); at this density the intruders adsorb at
 #: the walls and the slowest mode of the profile is ~200/nu, not L^2/(pi^2 D) = 59/nu
-#: (docs/FINDINGS.md F24), so the production was extended (bit-identically, the batch
+#: (docs/findings/F24.md), so the production was extended (bit-identically, the batch
 #: length kept) to 1800/nu and only its last ANALYSED[phi] is used.
 PRODUCTION = {0.1: 400.0, 0.2: 1800.0}
 BATCHES = {0.1: 40, 0.2: 120}

@@ -31,7 +31,7 @@ BUDGETS = {
     # "long" budget drifted through the production): 260/nu of equilibration
     "long_relax": {"particles": 6000, "intruders": 6000, "equilibration": 260.0,
                    "duration": 80.0, "batches": 32},
-    # errors valid for the profile's slowest mode (docs/FINDINGS.md F24: tau_mode ~ 106/nu in
+    # errors valid for the profile's slowest mode (docs/findings/F24.md: tau_mode ~ 106/nu in
     # this slab): 1700/nu of production holds 8 independent blocks of 2 tau_mode; the
     # intruders restart at 200/nu, ~2 tau_mode before production
     "long_blocks": {"particles": 6000, "intruders": 6000, "equilibration": 400.0,

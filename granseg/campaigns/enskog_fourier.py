@@ -1,5 +1,5 @@
 """The Enskog slab's elastic Fourier-flow conductivity, one knob changed at a time (check 3
-of tests/test_enskog_slab.py; docs/FINDINGS.md F16): the scenes. Their rows (the
+of tests/test_enskog_slab.py; docs/findings/F16.md): the scenes. Their rows (the
 conductivity over the bulk, its parts, thirds and margins) are made by tools/enskog_fourier.
 
 "base" is the former slow test's run at phi = 0.1: L = 20 lambda_ref, 60 cells, walls
@@ -58,7 +58,7 @@ SLAB: dict[str, Any] = {
     "budget": {"intruders": 0, "sample_every": 0.2, "batches": 16, "checkpoint_every": 1e9},
 }
 DESCRIPTION = ("Bisection of the Enskog slab's elastic Fourier-flow conductivity "
-               "(docs/FINDINGS.md F16): one row per variant of the base run (changes: what "
+               "(docs/findings/F16.md): one row per variant of the base run (changes: what "
                "differs), the measured over Enskog conductivity over the bulk, its parts, "
                "thirds and margins.")
 

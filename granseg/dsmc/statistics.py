@@ -9,10 +9,10 @@ degrees of freedom, so with few batches the error bar is noisy (+-30 % at B = 6)
 replicas' chi^2/dof about their mean is inflated to (B-1)/(B-3) (5/3 at B = 6). The batch
 count is therefore at least MIN_BATCHES as long as each batch stays >= BATCH_MIN_TIME
 long (>= 2 integrated correlation times of T, T0 at the paper's points; the replica study
-in docs/FINDINGS.md F2 measured the coverage this gives).
+in docs/findings/F2.md measured the coverage this gives).
 
 Where a series is correlated over times comparable with the batches or the whole run (the
-slab's intruder profile, docs/FINDINGS.md F18), batch means with a fixed count are small
+slab's intruder profile, docs/findings/F18.md), batch means with a fixed count are small
 without warning; `correlated_mean_error` estimates the integrated autocorrelation time
 instead (Sokal's window, optionally a known slow time as a floor) and reports how many
 effectively independent blocks the run holds.

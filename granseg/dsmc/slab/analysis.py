@@ -26,7 +26,7 @@ from .spec import SlabSpec
 #: sigma12 of a wall has gas partners on one side only and is pushed onto it; the adsorbed
 #: layer and the depleted shell behind it span ~1.5 sigma12 (measured at phi = 0.2,
 #: sigma0/sigma = 2: residuals of ln(n0/n) from the bulk line <= 0.01 beyond 1.5 sigma12,
-#: -0.25 at 0.9 sigma12; docs/FINDINGS.md F24), whatever the local mean free path.
+#: -0.25 at 0.9 sigma12; docs/findings/F24.md), whatever the local mean free path.
 WALL_LAYER_SIGMA12 = 1.5
 
 
@@ -74,7 +74,7 @@ def analyse(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> Sla
             ell0 = _intruder_length(pooled, sy, su)
             lo = max(lo, geo["intruder_margin"] * ell0[0])
             hi = max(hi, geo["intruder_margin"] * ell0[-1])
-            if spec.enskog:  # the intruders' wall layer (docs/FINDINGS.md F24)
+            if spec.enskog:  # the intruders' wall layer (docs/findings/F24.md)
                 wall = WALL_LAYER_SIGMA12 * contact_distance(sy["omega"]) \
                     * reduced_diameter(su.d, su.phi)
                 lo, hi = max(lo, wall), max(hi, wall)

@@ -68,7 +68,7 @@ def pseudo_values(estimate, P, Tl, An, su: SlabSetup) -> np.ndarray:
 def batch_error(estimate, P, Tl, An, su: SlabSetup, tau_floor: float = 0.0) -> CorrelatedError:
     """The error of estimate(profiles) from the series of its jackknife pseudo-values over
     the batches (`pseudo_values`). The series is correlated over the slowest mode of the
-    profile, which may exceed the batches many times (docs/FINDINGS.md F18), so its error
+    profile, which may exceed the batches many times (docs/findings/F18.md), so its error
     comes from Sokal's windowed autocorrelation time (statistics.correlated_mean_error),
     with tau_floor (in batches) as a lower bound on that time and the effective number of
     independent blocks reported: a run with fewer than MIN_EFFECTIVE_BLOCKS is flagged."""
