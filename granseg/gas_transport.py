@@ -55,6 +55,25 @@ def contact_coupling(d: int, phi: float, omega: float) -> float:
     return 2.0 ** d * phi * ((1.0 + omega) / 2.0) ** d
 
 
+def contact_transfer(d: int, phi: float, omega: float, c: float) -> float:
+    """X(c) = 2^d phi ((1 + omega)/2)^d [chi0 + c phi dchi0/dphi]: the coefficient of
+    grad ln n in the equilibrium force on a tracer whose chi0 is read at the fraction c of
+    sigma12 from its centre (the generated ``contact_transfer``, docs/THEORY.md section 6).
+    At equilibrium in a static field on the gas only, d ln n0/d ln n = -X(c)."""
+    cl = closures(d, phi, omega)
+    return float(chain.kernels(d).contact_transfer(float(phi), float(omega), cl.chi0,
+                                                   cl.dchi0, float(c)))
+
+
+def consistent_contact(d: int, phi: float, omega: float) -> float:
+    """c*(phi, omega) with X(c*) = phi d(mu0/T)/dphi (7.4): where chi0 must be read for the
+    Enskog-Lorentz equation to be the revised one (the generated ``consistent_contact``;
+    1/2 at omega = 1, 0.696 at omega = 2, phi = 0.1 for spheres). phi > 0."""
+    cl = closures(d, phi, omega)
+    return float(chain.kernels(d).consistent_contact(float(phi), float(omega), cl.chi0,
+                                                     cl.dchi0, cl.dmu0))
+
+
 def enskog_conductivity_parts(phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(kinetic, collisional) parts of the elastic Enskog conductivity of hard spheres,
     kappa/sqrt(T) in units k/sigma^2 sqrt(k/m), at the solid fractions phi:

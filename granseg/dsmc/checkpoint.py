@@ -19,7 +19,11 @@ from typing import Any
 
 import numpy as np
 
-FORMAT = 4  # the slab's
+#: The slab's: 6 since the cells carry the contact fraction of the kinetic equation.
+FORMAT = 6
+#: The slab's before that (chi0 at the midpoint, cells one column narrower): read through
+#: the slab wing's ``upgrade`` (granseg.dsmc.slab.loop).
+FORMAT_SLAB_MIDPOINT = 4
 #: The homogeneous run's: 5 since the gas groups' sizes vary (``gb``) and the regrouping
 #: draws from one stream per chunk.
 FORMAT_HOMOGENEOUS = 5

@@ -48,8 +48,10 @@ def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
                     threads=threads)
 
 
-#: The geometry of a checkpoint's format (granseg.dsmc.checkpoint).
-_FORMATS = {checkpoint.FORMAT_HOMOGENEOUS: "homogeneous", checkpoint.FORMAT: "slab"}
+#: The geometry of a checkpoint's format (granseg.dsmc.checkpoint); a wing that reads an
+#: older format of its own has ``upgrade(fmt, scene_dict, state) -> (scene_dict, state)``.
+_FORMATS = {checkpoint.FORMAT_HOMOGENEOUS: "homogeneous", checkpoint.FORMAT: "slab",
+            checkpoint.FORMAT_SLAB_MIDPOINT: "slab"}
 
 
 def reanalyse(run_dir: "str | Path", *, last_batches: int | None = None) -> AnyResult:
@@ -67,9 +69,11 @@ def reanalyse(run_dir: "str | Path", *, last_batches: int | None = None) -> AnyR
     fmt, scene_dict = checkpoint.format_and_scene(path)
     if fmt not in _FORMATS:
         raise ValueError(f"{path}: checkpoint format {fmt}; allowed: {sorted(_FORMATS)}")
-    sc = load_scene(scene_dict)
     st = checkpoint.load(path, scene_dict, fmt)
-    wing = importlib.import_module(GEOMETRIES[sc.geometry])
+    wing = importlib.import_module(GEOMETRIES[_FORMATS[fmt]])  # slab and periodic: one wing
+    if hasattr(wing, "upgrade"):
+        scene_dict, st = wing.upgrade(fmt, scene_dict, st)
+    sc = load_scene(scene_dict)
     res = wing.reanalyse(sc, st, last_batches=last_batches)
     stored = root / "result.json"
     if stored.exists():

@@ -47,8 +47,9 @@ DEFAULTS: dict[str, dict[str, Any]] = {
 #: Optional sections of the slab geometry (granseg.dsmc.slab.sections); a scene that names
 #: [geometry] gets all three with their defaults, a homogeneous scene none of them.
 SLAB_DEFAULTS = slab_sections.DEFAULTS
-#: Optional sections that exist only when named: [enskog] (granseg.dsmc.slab.sections).
-OPTIONAL_DEFAULTS = slab_sections.ENSKOG_DEFAULTS
+#: Optional sections that exist only when named: [enskog], [gas_force]
+#: (granseg.dsmc.slab.sections).
+OPTIONAL_DEFAULTS = slab_sections.OPTIONAL_DEFAULTS
 TOP_LEVEL = ({"name", "description", "sweep"} | set(DEFAULTS) | set(SLAB_DEFAULTS)
              | set(OPTIONAL_DEFAULTS))
 SWEEPABLE = set(DEFAULTS["system"]) | {"seed"}
@@ -276,7 +277,7 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
             trial["system"]["alpha0"] = trial["system"]["alpha"]
         if "geometry" in trial:
             slab_sections.validate(trial)
-        slab_sections.validate_enskog(trial, is_dense(trial))
+        slab_sections.validate_optional(trial, is_dense(trial))
         _validate_point(trial)
     name = str(raw.get("name", "scene"))
     return Scene(name=name, spec=spec, sweep=sweep, description=str(raw.get("description", "")))

@@ -8,15 +8,16 @@ import numpy as np
 
 from ... import thermal_diffusion_factor
 from ...gas_transport import contact_distance, mass_ratio
-from ...parameters import COMPARE_ORDERS
+from ...parameters import COMPARE_ORDERS, DEFAULT_ENSKOG, KINETIC_EQUATIONS
 from ...reference_state import reference_state
 from ..scene import Scene
 from ..statistics import correlated_mean_error
 from ..units import reduced_diameter
-from . import enskog
+from . import enskog, equilibrium
 from .layout import COUNTS, TALLY
 from .profiles import batch_error, blocked_error, cell_profiles, fit, pseudo_values
 from .result import SlabResult
+from .sections import kinetic_equation
 from .setup import SlabSetup
 from .slow_modes import intruder_mode_time
 from .spec import SlabSpec
@@ -34,7 +35,8 @@ def analyse(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> Sla
     """The SlabResult of a run from its state (the production batches' accumulators)."""
     b, sy, geo = sc["budget"], sc.system(), sc["geometry"]
     res = SlabResult(scene=sc.to_dict(), seed=b["seed"], operators=spec.operators,
-                     complete=complete, steps=int(st["step"]))
+                     complete=complete, steps=int(st["step"]),
+                     kinetic_equation=simulated_equation(sc, spec))
     c = st["counts"]
     coll = st["tally"][:-1, TALLY.coll_gg].sum() + st["tally"][:-1, TALLY.coll_ig].sum()
     res.collisions = int(coll)
@@ -137,7 +139,19 @@ def analyse(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> Sla
         res.gamma_err = blocked_error(gam, P, Tl, An, su)
     if spec.intruders and spec.walls:
         _fit_lambda(res, pooled, (P, Tl, An), bulk, zc, sc, su)
+    if spec.intruders and spec.gas_force and su.phi > 0:
+        equilibrium.measure(res, pooled, (P, Tl, An), su, sy)
     return res
+
+
+def simulated_equation(sc: Scene, spec: SlabSpec) -> str:
+    """The kinetic equation the run's theory columns belong to: the scene's
+    (sections.kinetic_equation) for spatial Enskog collisions with intruders, "" for a fixed
+    contact0 that is neither; without them the two equations coincide (dilute, or no
+    intruder-gas pair), and the default's name is given."""
+    if not (spec.enskog and spec.intruders):
+        return DEFAULT_ENSKOG
+    return kinetic_equation(sc.spec) or ""
 
 
 def _intruder_length(pr, sy, su: SlabSetup) -> np.ndarray:
@@ -206,11 +220,13 @@ def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabS
                              f"{res.curvature:.3g} ± {res.curvature_err:.2g})")
     else:
         res.Lambda_status = "measured"
+    if res.kinetic_equation not in KINETIC_EQUATIONS:
+        return  # a fixed contact0 other than 1/2: neither equation has a theory here
     for order in COMPARE_ORDERS:
         try:
             res.Lambda_theory[str(order)] = float(thermal_diffusion_factor(
                 d=su.d, M=sy["M"], omega=sy["omega"], phi=res.phi_bulk, alpha=sy["alpha"],
                 alpha0=sy["alpha0"], gstar=res.gstar if np.isfinite(res.gstar) else 0.0,
-                order=order))
+                order=order, enskog=res.kinetic_equation))
         except ValueError:
             pass

@@ -17,11 +17,14 @@ the Enskog chi is a functional of the one-particle density, i.e. of an ensemble 
 which the time average estimates; an instantaneous cell (~100 particles) fluctuates by ~10 %
 and, chi being convex in the density, would bias the rate upward.
 
-Where chi0 is read: at z_i + c0 sigma12 e_z, c0 = ``enskog.contact0`` (default 1/2, the
-midpoint of the two centres). For a tracer, the equilibrium force this gives on the
-intruder is consistent with the chemical potential (7.4) of the theory only at
-c0 = c0*(phi, omega) (``contact0_consistent``; 1/2 for omega = 1, ~0.7 at omega = 2,
-~0.79 at omega = 3): see docs/DSMC.md, "Enskog slab".
+Where chi0 is read: at z_i + c sigma12 e_z, c the fraction of sigma12 from the intruder's
+centre in the intruder's cell (cell column CELL.contact), by the scene's kinetic equation
+(sections.kinetic_equation): "revised" (default) c = c*(phi, omega) at the cell's
+time-averaged density, the generated consistent_contact (granseg.gas_transport), for which
+the tracer's equilibrium force is the gradient of its excess chemical potential (7.4);
+"standard" c = 1/2 (the midpoint of the centres); or a fixed enskog.contact0. To first order
+in the gradients the force is -T X(c) grad ln n with X(c) = K (chi0 + c phi dchi0/dphi),
+X(c*) = phi d(mu0/T)/dphi: see docs/DSMC.md, "Enskog slab", and docs/THEORY.md section 6.
 """
 from __future__ import annotations
 
@@ -30,9 +33,10 @@ from typing import Any
 
 import numpy as np
 
-from ...gas_transport import closures, contact_coupling, contact_distance, enskog_conductivity
+from ...gas_transport import closures, consistent_contact, contact_distance, enskog_conductivity
 from ..units import full_solid_angle, reduced_diameter
 from .layout import CELL, PARAMS
+from .sections import kinetic_equation
 
 
 #: Time constant (1/nu) of the moving average of the cell densities that chi is read at.
@@ -44,8 +48,9 @@ CHI_WINDOW = 5.0
 PHI_CAP = 0.6
 
 
-#: Allowed values of enskog.contact0 besides a number in [0, 1].
-CONTACT_CONSISTENT = "consistent"
+#: Floor of the cell solid fraction at which c* is evaluated (c* is smooth down to phi -> 0,
+#: where its formula is 0/0; an empty cell in a transient only).
+PHI_FLOOR = 1e-6
 
 
 def contact_values(d: int, phi: np.ndarray, omega: float) -> tuple[np.ndarray, np.ndarray]:
@@ -61,20 +66,23 @@ def contact_values(d: int, phi: np.ndarray, omega: float) -> tuple[np.ndarray, n
 
 
 def contact0_consistent(d: int, phi: float, omega: float) -> float:
-    """The fraction c0 of sigma12 at which chi0 must be read for the equilibrium force on a
-    tracer to be the gradient of its excess chemical potential (7.4).
+    """c*(phi, omega): the fraction of sigma12 at which chi0 must be read for the tracer's
+    equilibrium force to be the gradient of its excess chemical potential (7.4), i.e. the
+    revised Enskog equation (granseg.gas_transport.consistent_contact; 1/2 for omega = 1)."""
+    return consistent_contact(d, phi, omega)
 
-    Gradient expansion of the intruder-gas loss term at uniform T: the force per intruder is
-    -T n sigma12^(d-1) (Omega_d/d) [sigma12 chi0 grad ln n + c0 sigma12 grad chi0], i.e.
-    -T grad(mu0/T) requires phi d(mu0/T)/dphi = K (chi0 + c0 phi dchi0/dphi) with
-    K = Omega_d sigma12^d n/d = 2^d phi ((1 + omega)/2)^d. (For omega = 1 this gives c0 = 1/2,
-    the one-component Enskog result.)"""
-    if d != 3:
-        raise ValueError(f"enskog.contact0 = {CONTACT_CONSISTENT!r} needs system.d = 3 "
-                         "(the closures give the chemical potential (7.4) for spheres only)")
-    cl = closures(d, phi, omega)
-    K = contact_coupling(d, phi, omega)
-    return float((cl.dmu0 / K - cl.chi0) / (phi * cl.dchi0))
+
+def contact_fractions(scene: Any, phi: np.ndarray) -> np.ndarray:
+    """The fraction c of sigma12 at which an intruder of each cell reads chi0, at the cells'
+    solid fractions phi: c*(phi, omega) per cell for the revised equation, else the constant
+    of the rule (1/2 for the standard equation, or enskog.contact0)."""
+    sy = scene.system()
+    eq = kinetic_equation(scene.spec)
+    c0 = scene.spec.get("enskog", {}).get("contact0")
+    if c0 is not None or eq == "standard":
+        return np.full(np.shape(phi), 0.5 if c0 is None else float(c0))
+    ph = np.clip(np.asarray(phi, float), PHI_FLOOR, PHI_CAP)
+    return np.array([consistent_contact(int(sy["d"]), x, sy["omega"]) for x in ph])
 
 
 def conductivity_ratio(phi_ref: float, pr: dict[str, np.ndarray], bulk: np.ndarray,
@@ -109,28 +117,28 @@ def configure(p: np.ndarray, scene: Any, vcell: float) -> None:
     p[PARAMS.cig] = Od * contact_distance(om) ** (d - 1) * dt / vcell
     p[PARAMS.sigma] = sig
     p[PARAMS.sigma12] = contact_distance(om) * sig
-    c0 = scene.spec.get("enskog", {}).get("contact0", 0.5)
-    p[PARAMS.contact0] = contact0_consistent(d, phi, om) if c0 == CONTACT_CONSISTENT \
-        else float(c0)
 
 
 def start(st: dict[str, np.ndarray], n_rel: np.ndarray, scene: Any) -> None:
-    """Initial moving-average density (relative to n_ref) and the contact values from it."""
+    """Initial moving-average density (relative to n_ref) and the contact values (and
+    contact fractions) from it."""
     st["enskog_n"] = np.asarray(n_rel, float).copy()
     _tabulate(st, scene)
 
 
 def _tabulate(st: dict[str, np.ndarray], scene: Any) -> None:
     sy = scene.system()
-    chi, chi0 = contact_values(int(sy["d"]), sy["phi"] * st["enskog_n"], sy["omega"])
+    phi = sy["phi"] * st["enskog_n"]
+    chi, chi0 = contact_values(int(sy["d"]), phi, sy["omega"])
     st["cells"][:, CELL.chi] = chi
     st["cells"][:, CELL.chi0] = chi0
+    st["cells"][:, CELL.contact] = contact_fractions(scene, phi)
 
 
 def update(st: dict[str, np.ndarray], n_snapshot: np.ndarray, vcell: float, tblock: float,
            scene: Any) -> None:
     """Fold one snapshot's cell counts (n_snapshot particles per cell) into the moving
-    average of the density and re-tabulate chi, chi0."""
+    average of the density and re-tabulate chi, chi0 and the contact fractions."""
     w = 1.0 - math.exp(-tblock / CHI_WINDOW)
     st["enskog_n"] += w * (n_snapshot / vcell - st["enskog_n"])
     _tabulate(st, scene)

@@ -21,8 +21,9 @@ import numpy as np
 from .. import checkpoint
 from ..kernels import load
 from ..outputs import RunFiles, progress_bar, write_result
-from ..scene import Scene
-from . import enskog
+from ..scene import Scene, load_scene
+from . import enskog, equilibrium
+from .sections import OPTIONAL_DEFAULTS
 from .analysis import analyse
 from .layout import PARAMS, PROFILE, TALLY
 from .profile_csv import write_profiles
@@ -32,6 +33,31 @@ from .spec import spec_for
 from .thermostat import remove_drift, reposition_intruders, update_thermostat
 
 
+def upgrade(fmt: int, scene: dict, st: dict[str, np.ndarray]) -> tuple[dict, dict]:
+    """A checkpoint of format checkpoint.FORMAT_SLAB_MIDPOINT as the current format: the
+    runs made before the kinetic equation was named read chi0 at the midpoint, so a dense
+    scene with intruders that names no [enskog] rule gets equation = "standard" (what it
+    ran), and the cells get the contact column (1/2). Other formats pass unchanged."""
+    if fmt != checkpoint.FORMAT_SLAB_MIDPOINT:
+        return scene, st
+    scene = json.loads(json.dumps(scene))
+    sp = spec_for(load_scene(scene))
+    if "enskog" not in scene and sp.enskog and sp.intruders:
+        scene["enskog"] = {**OPTIONAL_DEFAULTS["enskog"], "equation": "standard"}
+    st = dict(st)
+    cells = st["cells"]
+    st["cells"] = np.concatenate([cells, np.full((cells.shape[0], 1), 0.5)], axis=1)
+    return scene, st
+
+
+def stored(path) -> tuple[dict, dict[str, np.ndarray]]:
+    """(scene, state) of a slab checkpoint of the current or the midpoint format (upgraded)."""
+    fmt, scene = checkpoint.format_and_scene(path)
+    if fmt not in (checkpoint.FORMAT, checkpoint.FORMAT_SLAB_MIDPOINT):
+        raise ValueError(f"{path}: checkpoint format {fmt}, expected {checkpoint.FORMAT}")
+    return upgrade(fmt, scene, checkpoint.load(path, scene, fmt))
+
+
 def load_or_extend(path, scene: dict, su: SlabSetup) -> dict[str, np.ndarray]:
     """The checkpoint's state for `scene`, or, when the checkpoint's scene differs only by a
     shorter production (budget.duration and budget.batches in the same proportion, so the
@@ -39,15 +65,18 @@ def load_or_extend(path, scene: dict, su: SlabSetup) -> dict[str, np.ndarray]:
     continues where it stopped, and the extended run is bit-identical to one run at the
     longer budget from the start (the batch of a block, block * batches // n_prod, is the
     same in both). Anything else: checkpoint.load's ValueError."""
-    old = checkpoint.scene_of(path)
+    old, st = stored(path)
     new = json.loads(json.dumps(scene, sort_keys=True))
 
     def rest(s: dict) -> dict:
         return {**s, "budget": {k: v for k, v in s["budget"].items()
                                 if k not in ("duration", "batches")}}
 
-    if old == new or rest(old) != rest(new):
-        return checkpoint.load(path, scene)
+    if old == new:
+        return st
+    if rest(old) != rest(new):
+        raise ValueError(f"{path}: checkpoint belongs to a different scene; "
+                         "remove it or run without --resume")
     nb0, nb = old["budget"]["batches"], new["budget"]["batches"]
     n_prod0 = max(nb0, round(old["budget"]["duration"] / (su.steps_per_block
                                                            * su.params[PARAMS.dt])))
@@ -56,7 +85,6 @@ def load_or_extend(path, scene: dict, su: SlabSetup) -> dict[str, np.ndarray]:
             f"budget.batches = {nb} cannot extend the checkpoint's {nb0} batches of "
             f"{n_prod0} blocks; allowed: a run extended keeps the batch length "
             f"(budget.duration = {old['budget']['duration']:g} * batches / {nb0})")
-    st = checkpoint.load(path, old)
     for k in ("acc_prof", "acc_tally", "acc_n"):
         a = st[k]
         st[k] = np.concatenate([a, np.zeros((nb - nb0,) + a.shape[1:])])
@@ -123,8 +151,11 @@ def run(sc: Scene, *, out: "str | Path | None" = None, resume: bool = False,
             inc = st["tally"] - before
             if blk < su.n_equil:
                 if spec.intruders and blk == su.n_equil // 2:
+                    weight = equilibrium.start_weights(su.d, su.phi * st["enskog_n"],
+                                                       sc.system()["omega"]) \
+                        if spec.gas_force and spec.enskog else None
                     reposition_intruders(st, su, sc["budget"]["seed"], prof,
-                                          sc["geometry"]["intruder_start_lambda"])
+                                          sc["geometry"]["intruder_start_lambda"], weight)
                 if spec.thermostat:
                     update_thermostat(sc, su, st, blk, inc[:su.ncell, TALLY.eloss],
                                        prof[:, PROFILE.n], se)

@@ -16,6 +16,11 @@ class SlabResult(RunResult):
 
     BULKY: ClassVar[str] = "profiles"
 
+    #: the kinetic equation simulated, and that every theory column below belongs to:
+    #: "revised" or "standard" (granseg.parameters.KINETIC_EQUATIONS; the same for a dilute
+    #: run), "" for a fixed enskog.contact0 other than 1/2 (no theory columns)
+    kinetic_equation: str = ""
+
     Lambda: float = math.nan
     Lambda_err: float = math.nan
     Lambda_status: str = "not measured"
@@ -60,17 +65,39 @@ class SlabResult(RunResult):
     # phi(z) (granseg.dsmc.slab.enskog.conductivity_ratio)
     kappa_enskog_ratio: float = math.nan
     kappa_enskog_ratio_err: float = math.nan
+    # the equilibrium test ([gas_force] in the periodic box, slab.equilibrium): the fitted
+    # d ln n0/d ln n with its error (floor: the intruder mode time), effective blocks and
+    # flag, per-batch trace; the prediction of each kinetic equation at the measured n(z)
+    # (slope_theory: its exact nonlocal equilibrium; slope_local: the local limit, -X(phi(z))
+    # integrated) and -X of each at phi_bulk
+    equilibrium_slope: float = math.nan
+    equilibrium_slope_err: float = math.nan
+    equilibrium_tau_mode: float = math.nan
+    equilibrium_blocks: float = math.nan
+    equilibrium_error_flag: str = ""
+    equilibrium_trace: list[float] = field(default_factory=list)
+    equilibrium_slope_theory: dict[str, float] = field(default_factory=dict)
+    equilibrium_slope_local: dict[str, float] = field(default_factory=dict)
+    equilibrium_minus_X: dict[str, float] = field(default_factory=dict)
     nu_coll_gas: float = math.nan  # collisions per particle, units of the local nu
     nu_coll_intruder: float = math.nan
     profiles: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
 
     def headline(self) -> str:
         """Lambda ± error with its status (and the error's flag), gamma, the bulk's phi, and
-        the theory's Lambda at the compared Sonine orders."""
+        the Lambda of the simulated equation's theory at the compared Sonine orders."""
         f = value_and_error
+        if self.equilibrium_slope_theory:
+            th = ", ".join(f"{k} {v:.4g}" for k, v in self.equilibrium_slope_theory.items())
+            flag = f" ({self.equilibrium_error_flag})" if self.equilibrium_error_flag else ""
+            return (f"{self.name}: d ln n0/d ln n = "
+                    f"{f(self.equilibrium_slope, self.equilibrium_slope_err)}{flag}   "
+                    f"phi_bulk = {self.phi_bulk:.4g}   simulated: {self.kinetic_equation or '-'}"
+                    f"   theory {th}")
         status = self.Lambda_status + (f"; {self.Lambda_error_flag}" if self.Lambda_error_flag
                                        else "")
         theory = ", ".join(f"[{k}] {v:.4g}" for k, v in self.Lambda_theory.items()) or "-"
+        eq = self.kinetic_equation or "neither equation: fixed contact0"
         return (f"{self.name}: Lambda = {f(self.Lambda, self.Lambda_err)} ({status})   "
                 f"gamma = {f(self.gamma, self.gamma_err)}   phi_bulk = {self.phi_bulk:.4g}   "
-                f"theory Lambda {theory}")
+                f"theory ({eq}) Lambda {theory}")

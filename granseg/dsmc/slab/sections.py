@@ -16,19 +16,27 @@
 A scene with a [geometry] section of kind slab or periodic runs the slab wing (granseg.dsmc.slab).
 
 
-    [enskog]    contact0: where chi0 is read for an intruder-gas candidate, as a fraction of
-                sigma12 along the collision direction from the intruder's centre: a number
-                in [0, 1] (default 1/2, the midpoint of the centres) or "consistent" (the
-                fraction for which the tracer's equilibrium force matches the chemical
-                potential (7.4); d = 3), see granseg.dsmc.slab.enskog
+    [enskog]    equation: the kinetic equation of the intruder-gas pair the collisions solve,
+                "revised" (the paper's, default: chi0 read at c*(omega, phi) of each cell's
+                density, so that the tracer's equilibrium force is the gradient of its
+                chemical potential (7.4)) or "standard" (chi0 at the midpoint of the centres);
+                contact0: a fixed fraction of sigma12 in [0, 1] at which chi0 is read instead
+                (experiments: 0.5 is the standard equation, any other value neither);
+                see granseg.dsmc.slab.enskog and kinetic_equation below.
+    [gas_force] sine: F0 of a static force F(z) = F0 sin(2 pi z/L) along z on the gas only,
+                none on the intruders (periodic box: the equilibrium test of the contact
+                rule, granseg.dsmc.slab.equilibrium)
 
 Spatial Enskog collisions themselves are asked for by effects.dense with system.phi > 0 in
-a slab scene; the section only tunes them, and a scene that does not name it does not get it.
+a slab scene; the section only tunes them. [enskog] and [gas_force] exist only in a scene
+that names them (so that the scenes of earlier runs keep their digests).
 """
 from __future__ import annotations
 
 import math
 from typing import Any, Mapping
+
+from ...parameters import DEFAULT_ENSKOG, KINETIC_EQUATIONS
 
 DEFAULTS: dict[str, dict[str, Any]] = {
     "geometry": {"kind": "slab", "length": 60.0, "cells": 300, "bulk_margin": 5.0,
@@ -37,8 +45,12 @@ DEFAULTS: dict[str, dict[str, Any]] = {
     "field": {"g": 0.0},
 }
 
-#: The optional [enskog] section: it exists only when a scene names it.
-ENSKOG_DEFAULTS: dict[str, dict[str, Any]] = {"enskog": {"contact0": 0.5}}
+#: The optional sections: they exist only when a scene names them (a dense slab scene
+#: without [enskog] gets its defaults: kinetic_equation).
+OPTIONAL_DEFAULTS: dict[str, dict[str, Any]] = {
+    "enskog": {"equation": DEFAULT_ENSKOG, "contact0": None},
+    "gas_force": {"sine": 0.0},
+}
 
 KINDS = ("slab", "periodic")
 
@@ -87,16 +99,42 @@ def validate(spec: Mapping[str, Mapping[str, Any]]) -> None:
            ">= 2 * geometry.cells (gas-gas pairs in every cell)", b["particles"])
 
 
-def validate_enskog(spec: Mapping[str, Mapping[str, Any]], dense: bool) -> None:
-    """Range checks of [enskog] (ValueError naming the key); dense: the point's Scene.dense."""
+def validate_optional(spec: Mapping[str, Mapping[str, Any]], dense: bool) -> None:
+    """Range checks of [gas_force] and [enskog] (ValueError naming the key); dense: the
+    point's Scene.dense."""
+    if "gas_force" in spec:
+        F0 = spec["gas_force"]["sine"]
+        _check(_finite(F0) and abs(F0) <= 10.0, "gas_force.sine",
+               "a finite number in [-10, 10]", F0)
+        _check(spec.get("geometry", {}).get("kind") == "periodic", "gas_force.sine",
+               "only in a scene with geometry.kind = 'periodic' (F0 sin(2 pi z/L) is periodic "
+               "in z)", F0)
     if "enskog" not in spec:
         return
-    c0 = spec["enskog"]["contact0"]
-    ok = c0 == "consistent" or (isinstance(c0, (int, float)) and not isinstance(c0, bool)
-                                and 0.0 <= c0 <= 1.0)
-    if not ok:
-        raise ValueError(f"enskog.contact0 = {c0!r} is invalid; allowed: a number in [0, 1] "
-                         "or 'consistent'")
+    eq, c0 = spec["enskog"]["equation"], spec["enskog"]["contact0"]
+    _check(eq in KINETIC_EQUATIONS, "enskog.equation", " or ".join(map(repr, KINETIC_EQUATIONS)),
+           eq)
+    _check(c0 is None or (_finite(c0) and 0.0 <= c0 <= 1.0), "enskog.contact0",
+           "a number in [0, 1] (or omit it: the rule of enskog.equation)", c0)
     if "geometry" not in spec or not dense:
         raise ValueError("enskog = {...} is invalid; allowed: only in a slab scene with "
                          "effects.dense = true and system.phi > 0 (spatial Enskog collisions)")
+
+
+def gas_force(spec: Mapping[str, Mapping[str, Any]]) -> float:
+    """F0 of the static force F0 sin(2 pi z/L) on the gas (0 without [gas_force])."""
+    return float(spec.get("gas_force", {}).get("sine", 0.0))
+
+
+def kinetic_equation(spec: Mapping[str, Mapping[str, Any]]) -> str | None:
+    """The kinetic equation (granseg.parameters.KINETIC_EQUATIONS) a dense slab scene's
+    intruder-gas collisions solve: the one place that maps a scene to it.
+
+    enskog.equation, "revised" by default (also when the scene has no [enskog] section);
+    with a fixed enskog.contact0 "standard" for 1/2 (the midpoint) and None for any other
+    fraction (neither equation). Stored runs made before the rule was named read chi0 at the
+    midpoint: their scenes say equation = "standard" (docs/DSMC.md, "Enskog slab")."""
+    sec = {**OPTIONAL_DEFAULTS["enskog"], **dict(spec.get("enskog", {}))}
+    if sec["contact0"] is None:
+        return str(sec["equation"])
+    return "standard" if sec["contact0"] == 0.5 else None

@@ -18,6 +18,7 @@ from ..scene import Scene
 from ..units import GMAX_SIGMAS, T_TARGET, solid_angle_factor
 from . import enskog
 from .layout import CELL, COUNTS, PARAMS, PROFILE, TALLY
+from .sections import gas_force
 from .spec import SlabSpec
 
 
@@ -71,6 +72,7 @@ def setup(scene: Scene) -> SlabSetup:
     p[PARAMS.T_bottom] = w["T_bottom"]
     p[PARAMS.T_top] = w["T_top"]
     p[PARAMS.g] = scene["field"]["g"]
+    p[PARAMS.gas_sine] = gas_force(scene.spec)
     if dense:
         enskog.configure(p, scene, vcell)
     spb = max(1, round(b["sample_every"] / dt))

@@ -14,8 +14,9 @@ from .setup import SlabSetup
 MODE_TIME_ORDER = 2
 
 
-def intruder_mode_time(pr, sy, su: SlabSetup) -> float:
-    """Slowest relaxation time (1/nu) of the intruder density profile between the walls.
+def intruder_mode_time(pr, sy, su: SlabSetup, periodic: bool = False) -> float:
+    """Slowest relaxation time (1/nu) of the intruder density profile between the walls
+    (periodic: in the periodic box, the last cell coupled to the first).
 
     The tracers diffuse in the measured steady state: dn0/dt = d/dz[D n0_eq d/dz(n0/n0_eq)]
     with zero flux at the walls, n0_eq the measured mean profile (wall layers included) and
@@ -40,5 +41,11 @@ def intruder_mode_time(pr, sy, su: SlabSetup) -> float:
     c = 0.5 * (D[1:] + D[:-1]) * np.sqrt(w[1:] * w[:-1]) / su.dz ** 2
     A = np.diag(np.concatenate([c, [0.0]]) + np.concatenate([[0.0], c]))
     A -= np.diag(c, 1) + np.diag(c, -1)
+    if periodic:
+        cw = 0.5 * (D[0] + D[-1]) * math.sqrt(w[0] * w[-1]) / su.dz ** 2
+        A[0, 0] += cw
+        A[-1, -1] += cw
+        A[0, -1] -= cw
+        A[-1, 0] -= cw
     ev = scipy.linalg.eigh(A, np.diag(w), eigvals_only=True, subset_by_index=[1, 1])
     return float(1.0 / ev[0])

@@ -2,7 +2,8 @@
 
 A slab scene renders a module that holds only the operators it names: no thermostat code
 without the thermostat, no gravity half steps without a field, no intruder loops without
-intruders, walls or a periodic z, spatial Enskog collisions only when dense.
+intruders, walls or a periodic z, spatial Enskog collisions only when dense, the gas's
+static force only when named.
 """
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ from typing import Any, ClassVar
 
 from ..scene import Scene
 from .layout import template_names
+from .sections import gas_force as gas_force_amplitude
 
 
 @dataclass(frozen=True)
@@ -27,6 +29,8 @@ class SlabSpec:
     #: spatial Enskog collisions (dense gas: phi > 0 with effects.dense); otherwise the
     #: dilute (Boltzmann) collisions within a cell
     enskog: bool = False
+    #: a static force F0 sin(2 pi z/L) on the gas only ([gas_force] sine != 0)
+    gas_force: bool = False
 
     @property
     def operators(self) -> list[str]:
@@ -43,6 +47,8 @@ class SlabSpec:
             ops.append("gravity")
         if self.enskog:
             ops.append("enskog_spatial_collisions")
+        if self.gas_force:
+            ops.append("gas_sine_force")
         return ops
 
     @property
@@ -64,4 +70,5 @@ def spec_for(scene: Scene) -> SlabSpec:
         gravity=bool(scene["field"]["g"] > 0),
         walls=scene.geometry == "slab",
         enskog=scene.dense,
+        gas_force=gas_force_amplitude(scene.spec) != 0.0,
     )

@@ -46,7 +46,7 @@ def remove_drift(st, d: int) -> None:
 
 
 def reposition_intruders(st, su: SlabSetup, seed: int, prof: np.ndarray,
-                          lam0: float) -> None:
+                          lam0: float, cell_weight: np.ndarray | None = None) -> None:
     """Half-way through the equilibration, put every intruder at the place of a gas
     particle (velocity: that particle's, scaled to T0 = gamma T), drawn with weight
     T(z)^(-lam0) (T of the current snapshot's cell), so that n0 ~ n T^(-lam0). The gas
@@ -62,7 +62,7 @@ def reposition_intruders(st, su: SlabSetup, seed: int, prof: np.ndarray,
         Tc = (prof[:, F.v2] - prof[:, F.vz] ** 2 / prof[:, F.n]) / (d * prof[:, F.n])
     Tc = np.where(np.isfinite(Tc) & (Tc > 0), Tc, np.nanmean(Tc[Tc > 0]))
     cell = np.minimum((st["gas"][:, d] / su.dz).astype(np.int64), su.ncell - 1)
-    w = Tc[cell] ** (-lam0)
+    w = Tc[cell] ** (-lam0) if cell_weight is None else cell_weight[cell]
     pick = gen.choice(st["gas"].shape[0], st["intr"].shape[0], p=w / w.sum())
     st["intr"][:, d] = st["gas"][pick, d]
     st["intr"][:, :d] = st["gas"][pick, :d] * math.sqrt(su.gamma_ref / su.M)
