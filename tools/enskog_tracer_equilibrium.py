@@ -9,7 +9,8 @@ equilibrium of the Enskog-Lorentz equation the slab simulates (docs/findings/F17
 Walls at T = 1/2, gravity g along -z, no thermostat. At equilibrium the tracer's
 collisions with the gas balance its weight and its density gradient:
 d ln n0/dz = -M g/T - K (chi0 + c0 phi dchi0/dphi) d ln n/dz, K = 2^d phi ((1 + omega)/2)^d,
-c0 the contact rule (granseg.dsmc.slab.enskog); K = 0 in the dilute slab (--dilute).
+c0 the contact rule (granseg.dsmc.slab.enskog: "consistent" runs the revised equation, c0 =
+c*(phi) of each cell); K = 0 in the dilute slab (--dilute).
 Printed, over the bulk (2 sigma12 from each wall):
 
 * theory ratio: the fitted ratio of the measured ln(n0/n) to that prediction integrated
@@ -53,7 +54,9 @@ def scene(phi: float = 0.1, g: float = 0.3, omega: float = 2.0, M: float = 1.0,
             "geometry": {"kind": "slab", "length": L, "cells": int(round(cells_per_lambda * L)),
                          "bulk_margin": 1.0, "intruder_margin": 1.0},
             "walls": {"T_bottom": 0.5, "T_top": 0.5}, "field": {"g": g},
-            "enskog": {"contact0": contact0},
+            # "consistent": the revised equation (c* of each cell's phi); a number: fixed
+            "enskog": {"equation": "revised"} if contact0 == "consistent"
+            else {"contact0": contact0},
             "budget": {"particles": int(400 * L), "intruders": int(800 * L), "dt": dt,
                        "sample_every": 0.2, "equilibration": equilibration,
                        "duration": duration, "batches": 16, "seed": seed,
@@ -89,7 +92,7 @@ def analyse(sc: dict[str, Any], pr: dict[str, np.ndarray]) -> dict[str, float]:
     sy = sc["system"]
     phi, om, M, g = sy["phi"], sy["omega"], sy["M"], sc["field"]["g"]
     dense = sc["effects"]["dense"]
-    c0 = sc.get("enskog", {}).get("contact0", 0.5)
+    c0 = sc.get("enskog", {}).get("contact0", "consistent")
     L = sc["geometry"]["length"]
     lam = 1.0 / (math.sqrt(2.0) * math.pi)
     z = pr["z"] * lam  # the kernel's length unit

@@ -12,8 +12,8 @@ at every point; for the revised equation (c = c*) X = phi d(mu0/T)/dphi of (7.4)
 tracer's excess chemical potential is balanced, for the standard one (c = 1/2) X(1/2). X
 depends on the local phi, so the predicted profile is ln n0 = const - Y(phi(z)),
 Y(phi) = integral of X(phi')/phi' dphi' from the mean phi: the prediction for a fitted line
-of ln n0 against ln n is the same line fitted to -Y at the measured n(z) (exact for any
-amplitude, not only in linear response). Theory numbers come from granseg.gas_transport.
+of ln n0 against ln n is the same ratio (`mode_ratio`: of the fundamental Fourier modes) of
+-Y at the measured n(z) (exact for any amplitude, not only in linear response). Theory numbers come from granseg.gas_transport.
 
 That is the local (Navier-Stokes) limit. For elastic collisions and one temperature the
 Enskog-Lorentz collision term of Maxwellians is exactly linear in v, so the equilibrium of
@@ -36,7 +36,7 @@ from ...gas_transport import closures, consistent_contact, contact_distance, con
 from ..units import reduced_diameter
 from ...parameters import KINETIC_EQUATIONS
 from ..statistics import correlated_mean_error
-from .profiles import cell_profiles, fit, pseudo_values
+from .profiles import cell_profiles, pseudo_values
 from .setup import SlabSetup
 from .slow_modes import intruder_mode_time
 
@@ -108,12 +108,21 @@ def start_weights(d: int, phi_cells: np.ndarray, omega: float) -> np.ndarray:
     return np.exp(-0.5 * y) * ref / phi_cells
 
 
+def mode_ratio(x: np.ndarray, y: np.ndarray) -> float:
+    """Re[y_1/x_1], y_1, x_1 the amplitudes of the fundamental mode exp(2 pi i z/L) over the
+    cells: d ln n0/d ln n in linear response. A fitted line of y against x would be biased
+    toward 0 by the counting noise of the measured x (errors in variables: ~5 % at a
+    modulation of 0.04 with 50 particles per cell), the projection averages it out."""
+    e = np.exp(-2j * math.pi * (np.arange(x.size) + 0.5) / x.size)
+    return float((np.sum(y * e) / np.sum(x * e)).real)
+
+
 def slope(pr: dict[str, np.ndarray]) -> float:
-    """The fitted d ln n0/d ln n: a line through ln n0 against ln n over all cells."""
+    """The measured d ln n0/d ln n: mode_ratio of ln n0 to ln n."""
     x, y = np.log(pr["n"]), np.log(pr["n0"])
     if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
         return math.nan
-    return float(fit(x, y, 1)[1])
+    return mode_ratio(x, y)
 
 
 def measure(res, pooled, batches, su: SlabSetup, sy) -> None:
@@ -135,7 +144,7 @@ def measure(res, pooled, batches, su: SlabSetup, sy) -> None:
     x = np.log(pooled["n"])
     for eq in KINETIC_EQUATIONS:
         y = -log_density_shift(su.d, phi, res.phi_bulk, sy["omega"], eq)
-        res.equilibrium_slope_local[eq] = float(fit(x, y, 1)[1])
+        res.equilibrium_slope_local[eq] = mode_ratio(x, y)
         y = nonlocal_profile(su, pooled["n"], sy["omega"], eq)
-        res.equilibrium_slope_theory[eq] = float(fit(x, y, 1)[1])
+        res.equilibrium_slope_theory[eq] = mode_ratio(x, y)
         res.equilibrium_minus_X[eq] = -transfer(su.d, res.phi_bulk, sy["omega"], eq)
