@@ -516,18 +516,24 @@ def test_local_gamma_is_theory_at_local_phi():
 
 def test_stored_fig3_points_carry_the_theory_at_their_phi():
     """The stored runs (granseg/data/enskog_fig3.csv): every theory column equals Lambda
-    recomputed by granseg at the point's measured bulk phi, the bulk phi is the scene's 0.1
-    within 1 %, and every measured error meets the experiment's 0.1."""
+    recomputed by granseg at the point's measured bulk phi for the kinetic equation the run
+    simulated (its scene's: the midpoint, standard), the bulk phi is the scene's 0.1 within
+    1 %, and every measured error meets the experiment's 0.1."""
     from granseg import thermal_diffusion_factor
+    from granseg.dsmc.campaign import load_points
+    from granseg.dsmc.slab.sections import kinetic_equation
     from granseg.figures.enskog_fig3 import stored_points
 
     rows = stored_points()
-    assert len(rows) == 8
-    for r in rows:
+    data = load_points("enskog_fig3")
+    assert len(rows) == 8 == len(data["points"])
+    for r, p in zip(rows, data["points"]):
+        eq = kinetic_equation(data["scenes"][p["digest"]])
+        assert eq == "standard" and r["M"] == p["M"]
         assert r["phi_bulk"] == pytest.approx(0.1, rel=0.01)
         for order in (1, 2):
             lam = thermal_diffusion_factor(d=3, M=r["M"], omega=r["omega"], phi=r["phi_bulk"],
-                                           alpha=0.8, gstar=0.0, order=order)
+                                           alpha=0.8, gstar=0.0, order=order, enskog=eq)
             assert r[f"Lambda_sonine{order}"] == pytest.approx(float(lam), rel=1e-9)
         if r["status"] == "measured":
             assert r["Lambda_err"] < 0.1
