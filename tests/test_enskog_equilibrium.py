@@ -145,3 +145,26 @@ def test_gas_force_equilibrium_matches_the_simulated_equation():
     assert abs(r.equilibrium_slope - th["revised"]) < 3.5 * r.equilibrium_slope_err, (
         r.equilibrium_slope, r.equilibrium_slope_err, th)
     assert th["revised"] < th["standard"] - 1.0  # the two equations' predictions differ
+
+
+def test_stored_long_runs_tell_the_two_equations_apart():
+    """The long runs (granseg/data/enskog_equilibrium.json; granseg.campaigns.
+    enskog_equilibrium): every run at dt = 0.005 excludes the other equation's prediction by
+    more than 5 sigma and lies at most half as far from its own, with >= 8 independent
+    blocks; the stored -X of both equations are granseg.gas_transport's at the bulk phi
+    (the equations differ by 5 % of X at phi = 0.1 and 10 % at phi = 0.2, docs/THEORY.md
+    section 6)."""
+    from granseg.dsmc.campaign import load_points
+
+    data = load_points("enskog_equilibrium")
+    runs = [p for p in data["points"] if p["dt"] == 0.005]
+    assert {(p["phi"], p["equation"]) for p in runs} == {
+        (phi, eq) for phi in (0.1, 0.2) for eq in KINETIC_EQUATIONS}
+    for p in runs:
+        other = next(e for e in KINETIC_EQUATIONS if e != p["equation"])
+        own_s, other_s = abs(p[f"sigmas_{p['equation']}"]), abs(p[f"sigmas_{other}"])
+        assert other_s > 5.0 and own_s < 0.5 * other_s, (p["phi"], p["equation"], own_s, other_s)
+        assert p["blocks"] >= 8 and not p["error_flag"]
+        assert p["minus_X_revised"] == pytest.approx(-closures(3, p["phi_bulk"], 2.0).dmu0)
+        assert p["minus_X_standard"] == pytest.approx(
+            -contact_transfer(3, p["phi_bulk"], 2.0, 0.5))
