@@ -2,12 +2,13 @@
 sigma0/sigma = 2, m0/m = 1, alpha = alpha0 = 1, no thermostat (an elastic Fourier flow
 between walls at 0.65 and 0.4), g = 0. Its Lambda against the classical Enskog value of each
 equation (granseg.thermal_diffusion_factor(alpha=1, order=6, enskog=...) at the run's bulk
-phi): the two differ by 0.167 here, the error at this budget is ~0.04.
+phi): the two differ by 0.164 here, the error at this budget is ~0.03.
 
 Slab L = 20 lambda_ref in 80 cells, 4000 + 4000 particles, dt = 0.005/nu (the equilibrium
 test, granseg.campaigns.enskog_equilibrium, finds the collisional grad-n coupling biased at
 dt = 0.02), 240/nu of equilibration (intruders restart at 120/nu from the mean of the two
-equations' Lambda), 1000/nu of production in 100 batches (~10 blocks of the ~47/nu mode).
+equations' Lambda), 3000/nu of production in 300 batches (~30 blocks of the ~50/nu mode;
+made as 1000/nu runs extended from their checkpoints, bit-identical to a run at this budget).
 """
 from __future__ import annotations
 
@@ -30,7 +31,7 @@ BASE: dict[str, Any] = {
     "walls": {"T_bottom": 0.65, "T_top": 0.4},
     "field": {"g": 0.0},
     "budget": {"particles": 4000, "intruders": 4000, "dt": 0.005, "sample_every": 0.2,
-               "equilibration": 240.0, "duration": 1000.0, "batches": 100,
+               "equilibration": 240.0, "duration": 3000.0, "batches": 300,
                "checkpoint_every": 60.0},
 }
 DESCRIPTION = ("Enskog slab DSMC (granseg.dsmc): the elastic tracer's Lambda at phi = 0.1, "
