@@ -103,7 +103,7 @@ def _stored(stem):
 
 STEMS = ("dsmc_paper_points", "dsmc_disk_points", "slab_fig2", "slab_fig2_gravity",
          "enskog_fig3", "slab_checks", "slab_diffusion", "enskog_diffusion", "enskog_fourier",
-         "enskog_equilibrium")
+         "enskog_equilibrium", "enskog_elastic_tracer")
 
 
 @pytest.mark.parametrize("stem", STEMS)
@@ -120,9 +120,9 @@ def test_stored_data_have_the_one_schema_and_scenes_keyed_by_their_digest(stem):
 def test_campaign_definitions_reproduce_the_stored_scenes():
     """Re-running a tool reuses every stored run: its campaign's scenes have the stored
     digests (the fig2 points in their longer slabs and runs need the tool's options)."""
-    from granseg.campaigns import (disk_points, enskog_diffusion, enskog_equilibrium,
-                                   enskog_fig3, enskog_fourier, paper_points, slab_checks,
-                                   slab_diffusion, slab_fig2)
+    from granseg.campaigns import (disk_points, enskog_diffusion, enskog_elastic_tracer,
+                                   enskog_equilibrium, enskog_fig3, enskog_fourier,
+                                   paper_points, slab_checks, slab_diffusion, slab_fig2)
 
     made = {
         "dsmc_paper_points": paper_points.scenes("long", extra=True),
@@ -137,6 +137,7 @@ def test_campaign_definitions_reproduce_the_stored_scenes():
         "enskog_fourier": [enskog_fourier.scene(n, **v)
                            for n, v in enskog_fourier.VARIANTS.items()],
         "enskog_equilibrium": enskog_equilibrium.campaign().scenes,
+        "enskog_elastic_tracer": enskog_elastic_tracer.campaign().scenes,
     }
     for stem, scenes in made.items():
         assert set(_stored(stem)["scenes"]) <= {cmp.digest(s) for s in scenes}, stem

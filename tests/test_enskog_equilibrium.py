@@ -168,3 +168,26 @@ def test_stored_long_runs_tell_the_two_equations_apart():
         assert p["minus_X_revised"] == pytest.approx(-closures(3, p["phi_bulk"], 2.0).dmu0)
         assert p["minus_X_standard"] == pytest.approx(
             -contact_transfer(3, p["phi_bulk"], 2.0, 0.5))
+
+
+def test_stored_elastic_tracer_lambda_is_its_equations_classical_enskog_value():
+    """The elastic tracer (granseg/data/enskog_elastic_tracer.json; phi = 0.1, sigma0/sigma
+    = 2, m0/m = 1, no thermostat): each run's Lambda lies within 3 sigma of Lambda[6] of the
+    equation it simulated (classical Enskog: alpha = 1, at its bulk phi) and more than 3 sigma
+    from the other's (they differ by 0.164), with a reliable error; the stored theory is
+    granseg's, and the result's own theory columns are the simulated equation's."""
+    from granseg import thermal_diffusion_factor
+    from granseg.dsmc.campaign import load_points
+
+    data = load_points("enskog_elastic_tracer")
+    assert {p["equation"] for p in data["points"]} == set(KINETIC_EQUATIONS)
+    for p in data["points"]:
+        eq = p["equation"]
+        other = next(e for e in KINETIC_EQUATIONS if e != eq)
+        assert kinetic_equation(data["scenes"][p["digest"]]) == eq
+        th = float(thermal_diffusion_factor(d=3, M=1.0, omega=2.0, phi=p["phi_bulk"], alpha=1.0,
+                                            order=6, enskog=eq))
+        assert p[f"theory_{eq}"] == pytest.approx(th, rel=1e-12)
+        assert p["Lambda_theory"]["6"] == pytest.approx(th, rel=1e-12)
+        assert p["status"] == "measured" and not p["error_flag"] and p["Lambda_blocks"] >= 8
+        assert abs(p[f"sigmas_{eq}"]) < 3.0 and abs(p[f"sigmas_{other}"]) > 3.0, p
