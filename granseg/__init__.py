@@ -1,7 +1,8 @@
 """granseg: segregation of an intruder in a heated granular dense gas.
 
 Theory (Garzó & Vega Reyes): the temperature ratio, the diffusion coefficients D0*, D*,
-D^T* in the first and second Sonine approximations and the thermal diffusion factor
+D^T* in the Sonine approximations of order 1 to 6 (1 and 2 are the paper's first and
+second; 4, the default, is converged to 1 % in Lambda) and the thermal diffusion factor
 Lambda, evaluated by numba kernels generated from SymPy derivations (derivations/ ->
 generated/). SymPy is never imported at run time.
 
@@ -15,7 +16,18 @@ from .coefficients import (COEFFICIENT_FIELDS, TransportCoefficients, coefficien
 
 __all__ = ["COEFFICIENT_FIELDS", "PhaseDiagram", "TransportCoefficients", "coefficients",
            "coefficients_and_lambda", "phase_diagram", "simulate", "thermal_diffusion_factor"]
-__version__ = "0.1.0"
+
+def _version() -> str:
+    """The installed distribution's version (pyproject.toml is the one place it is set)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("granseg")
+    except PackageNotFoundError:  # a source tree that was never installed
+        return "0+unknown"
+
+
+__version__ = _version()
 
 # Heavier parts load on first use, so that `import granseg` stays fast.
 _LAZY = {"phase_diagram": ("granseg.phase_boundary", "phase_diagram"),

@@ -62,31 +62,48 @@ def _add_physics(p: argparse.ArgumentParser) -> None:
     _add_enskog(p)
 
 
+def verdict(lam: float, gstar: float) -> str:
+    """One line: the sign of Lambda and what it means ("Lambda = 0.28 > 0: BNE, the
+    intruder rises"); at g* = -inf the number is lim Lambda/|g*|, which has Lambda's sign."""
+    name = "Lambda/|g*|" if math.isinf(gstar) else "Lambda"
+    if lam > 0:
+        return f"{name} = {lam:.4g} > 0: BNE, the intruder rises"
+    if lam < 0:
+        return f"{name} = {lam:.4g} < 0: RBNE, the intruder sinks"
+    return f"{name} = 0: on the BNE/RBNE boundary"
+
+
 def _coeffs(args: argparse.Namespace) -> int:
     from .coefficients import coefficients_and_lambda
 
+    gstar = 0.0 if args.gstar is None else args.gstar
+    enskog = DEFAULT_ENSKOG if args.enskog is None else args.enskog
     c, lam = coefficients_and_lambda(
         d=args.d, M=args.M, omega=args.omega, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
-        gstar=0.0 if args.gstar is None else args.gstar, order=args.order,
-        dgamma=not args.no_dgamma, equipartition=args.equipartition,
-        enskog=DEFAULT_ENSKOG if args.enskog is None else args.enskog)
+        gstar=gstar, order=args.order, dgamma=not args.no_dgamma, equipartition=args.equipartition,
+        enskog=enskog)
+    # the inputs as used (alpha0 resolved); JSON has no infinity, so g* = -inf is the string "-inf"
+    inputs = {"d": args.d, "M": args.M, "omega": args.omega, "phi": args.phi, "alpha": args.alpha,
+              "alpha0": args.alpha if args.alpha0 is None else args.alpha0,
+              "gstar": "-inf" if math.isinf(gstar) else gstar,
+              "dgamma": not args.no_dgamma, "equipartition": args.equipartition}
     result = c.as_dict()
-    if args.gstar is not None:
-        result["Lambda"] = float(lam)
+    lam_key = "Lambda_over_abs_gstar" if math.isinf(gstar) else "Lambda"
+    result[lam_key] = float(lam)
+    result["verdict"] = verdict(float(lam), gstar)
     if args.json:
-        if args.enskog is not None:  # echoed when chosen; the default output keeps its keys
-            result["enskog"] = c.enskog
-        print(json.dumps(result))
-    else:
-        default = " (the default: converged to 1 % in Lambda over the paper's figure windows)" \
-            if args.order == DEFAULT_ORDER else ""
-        print(f"{'Sonine order':>26} = {args.order}{default}")
-        print(f"{'kinetic equation':>26} = {ENSKOG_LABELS[c.enskog]}")
-        for k, v in result.items():
-            label = k
-            if k == "Lambda" and math.isinf(args.gstar):
-                label = "Lambda/|g*| (|g*| -> inf)"
+        print(json.dumps({"inputs": inputs, **result}))
+        return 0
+    default = " (the default: converged to 1 % in Lambda over the paper's figure windows)" \
+        if args.order == DEFAULT_ORDER else ""
+    print("inputs: " + ", ".join(f"{k} = {v}" for k, v in inputs.items()))
+    print(f"{'Sonine order':>26} = {args.order}{default}")
+    print(f"{'kinetic equation':>26} = {ENSKOG_LABELS[c.enskog]}")
+    for k, v in result.items():
+        if isinstance(v, float):
+            label = "Lambda/|g*| (|g*| -> inf)" if k == "Lambda_over_abs_gstar" else k
             print(f"{label:>26} = {v:.12g}")
+    print(result["verdict"])
     return 0
 
 
@@ -170,7 +187,13 @@ def _convergence(args: argparse.Namespace) -> int:
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse with one-line errors (exit status 2) instead of usage dumps."""
+    """argparse with one-line errors (exit status 2) instead of usage dumps, and no prefix
+    matching (``--orde 3`` is an error, not ``--order 3``); the subcommands' parsers are of
+    this class too (argparse makes them of the parent's class)."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
 
     def error(self, message: str):  # type: ignore[override]
         self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
@@ -190,11 +213,16 @@ def _join_negative_values(argv: list[str]) -> list[str]:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from . import __version__
+
     parser = _Parser(prog="granseg", description="Segregation of an intruder in a heated granular dense gas.")
+    parser.add_argument("--version", action="version", version=f"granseg {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     c = sub.add_parser("coeffs", help="temperature ratio, D0*, D*, D^T* (and Lambda) at one point")
     _add_physics(c)
-    c.add_argument("--gstar", type=_gstar, default=None, help="reduced gravity g* <= 0, or -inf; prints Lambda")
+    c.add_argument("--gstar", type=_gstar, default=None,
+                   help="reduced gravity g* <= 0, or -inf (default 0); -inf prints lim Lambda/|g*| "
+                        "(JSON key Lambda_over_abs_gstar), which has the sign of Lambda")
     c.add_argument("--json", action="store_true", help="print one JSON object")
     c.set_defaults(func=_coeffs)
     _add_phase(sub)

@@ -30,8 +30,9 @@ class TransportCoefficients:
     beta         d(phi p*)/d phi                                           (2.2)
     zeta_star, zeta0_star  cooling rates                                   (n5), (n6)
     nu_D_star    momentum-transfer frequency                               (n4)
-    D0_star, D_star, DT_star  reduced D0, D, D^T in the requested Sonine order
-                 (first: (n2), (5), (n3); second: (a1)-(a3))
+    D0_star, D_star, DT_star  reduced D0, D, D^T in the requested Sonine order 1-6
+                 (the paper's first: (n2), (5), (n3); second: (a1)-(a3); orders 3-6:
+                 the order-N Galerkin problem, docs/THEORY.md)
     order        the Sonine order
     enskog       the kinetic equation: "revised" (the paper's; D* through (7.4)) or
                  "standard" (chi0 at the midpoint of the centres; only D* differs)
@@ -53,9 +54,13 @@ class TransportCoefficients:
     order: int = DEFAULT_ORDER
     enskog: str = DEFAULT_ENSKOG
 
-    def as_dict(self) -> dict[str, float | list]:
-        """Plain-Python values (floats or nested lists) keyed by attribute name."""
-        return {f: np.asarray(getattr(self, f)).tolist() for f in COEFFICIENT_FIELDS}
+    def as_dict(self) -> dict[str, float | list | int | str]:
+        """Plain-Python values (floats or nested lists) keyed by attribute name, with the
+        Sonine ``order`` and the kinetic equation ``enskog`` they were computed in."""
+        out: dict[str, float | list | int | str] = {
+            f: np.asarray(getattr(self, f)).tolist() for f in COEFFICIENT_FIELDS}
+        out["order"], out["enskog"] = int(self.order), self.enskog
+        return out
 
 
 def _unwrap(a: np.ndarray):

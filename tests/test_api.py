@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import granseg
+import granseg.parameters
 from granseg.cli import main as cli_main
 
 POINT = dict(M=0.125, omega=2.0, phi=0.2, alpha=0.5)
@@ -88,7 +89,15 @@ def test_cli_json_has_exactly_the_attribute_names(capsys):
                    "--alpha", "0.5", "--gstar", "-inf", "--json"])
     assert rc == 0
     data = json.loads(capsys.readouterr().out)
-    assert set(data) == set(granseg.COEFFICIENT_FIELDS) | {"Lambda"}
+    # the coefficients, the order and kinetic equation they were computed in, the inputs as
+    # used, and lim Lambda/|g*| under its own key (g* = -inf: not Lambda itself) with a verdict
+    assert set(data) == set(granseg.COEFFICIENT_FIELDS) | {"order", "enskog", "inputs",
+                                                           "Lambda_over_abs_gstar", "verdict"}
+    assert data["order"] == granseg.parameters.DEFAULT_ORDER and data["enskog"] == "revised"
+    assert set(data["inputs"]) == {"d", "M", "omega", "phi", "alpha", "alpha0", "gstar", "dgamma",
+                                   "equipartition"}
+    assert data["inputs"]["gstar"] == "-inf" and data["inputs"]["alpha0"] == 0.5
+    assert data["Lambda_over_abs_gstar"] == granseg.thermal_diffusion_factor(**POINT, gstar=-math.inf)
     assert data["D0_star"] == pytest.approx(granseg.coefficients(**POINT).D0_star, rel=1e-15)
 
 

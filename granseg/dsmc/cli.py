@@ -109,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Stand-alone entry point (``python -m granseg.dsmc.cli simulate ...``)."""
-    parser = argparse.ArgumentParser(prog="granseg")
+    parser = argparse.ArgumentParser(prog="granseg", allow_abbrev=False)
     sub = parser.add_subparsers(dest="command", required=True)
     add_parser(sub)
     args = parser.parse_args(argv)
