@@ -46,7 +46,9 @@ class Boundary:
     refined[i] is REFINED_IN_M (brentq in M at fixed omega, |error| <= M_XTOL),
     REFINED_IN_OMEGA (turning point: brentq in omega at fixed M) or REFINED_NONE (the
     linear contour estimate, kept when no bracket was found).
-    ``above`` is the region label just above the branch (larger M) at its middle vertex.
+    ``above`` is the region label just above the branch (larger M) at its middle vertex;
+    ``labels[i]`` the label just above vertex i, from the sign of Lambda at (omega[i],
+    M[i] (1 + ABOVE)): a folded branch has BNE above one edge and RBNE above the other.
     """
 
     omega: np.ndarray
@@ -54,6 +56,7 @@ class Boundary:
     refined: np.ndarray
     closed: bool
     above: str
+    labels: tuple[str, ...] = ()
 
     def __len__(self) -> int:
         return int(self.omega.size)
@@ -265,8 +268,17 @@ def _branches(omega, u, lam, point: PointLambda, log_M: bool, refine: bool):
                 if w is not None:
                     w_pts[k], code[k] = w, REFINED_IN_OMEGA
         closed = bool(np.allclose(line[0], line[-1]))
-        mid = len(line) // 2
-        wm, mm = float(w_pts[mid]), float(M_pts[mid])
-        up = point(wm, mm * (1 + 1e-6) + 1e-12)
-        above = LABELS.get(int(np.sign(up)), "undetermined") if np.isfinite(up) else "undetermined"
-        yield Boundary(w_pts, M_pts, code, closed, above)
+        labels = tuple(label_above(point, float(w), float(m)) for w, m in zip(w_pts, M_pts))
+        yield Boundary(w_pts, M_pts, code, closed, labels[len(line) // 2], labels)
+
+
+#: Relative step in M above a boundary vertex at which its label is read (the vertices are
+#: refined to M_XTOL, far below it).
+ABOVE = 1e-6
+
+
+def label_above(point: PointLambda, omega: float, M: float) -> str:
+    """BNE or RBNE from the sign of Lambda just above (omega, M) in M; 'undetermined' where
+    Lambda is 0 or not finite there."""
+    up = point(omega, M * (1 + ABOVE))
+    return LABELS.get(int(np.sign(up)), "undetermined") if np.isfinite(up) else "undetermined"

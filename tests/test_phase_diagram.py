@@ -137,3 +137,22 @@ def test_cli_phase_bad_input_is_one_line_exit_2(tmp_path, capsys):
     assert main(["phase", "--phi", "0.9", "--alpha", "0.8", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "phi" in err[0] and "Traceback" not in err[0]
+
+
+def test_phase_csv_label_is_the_sign_of_lambda_at_each_point(tmp_path):
+    """Every stored point's `above` is the sign of Lambda just above it, evaluated here;
+    the header states the real alpha0. fig3's window at alpha = 0.8 folds (BNE above one
+    edge, RBNE above the other), so one label per branch would be wrong somewhere."""
+    import csv as _csv
+
+    from granseg.figures.phase import build_phase
+
+    pd, _, path = build_phase(tmp_path, phi=0.1, alpha=0.8, alpha0=0.9, grid=(60, 60))
+    text = path.read_text()
+    assert "alpha0=0.9" in text and "alpha0=alpha" not in text
+    rows = list(_csv.DictReader(line for line in text.splitlines() if not line.startswith("#")))
+    assert rows
+    for r in rows:
+        lam = granseg.thermal_diffusion_factor(M=float(r["M"]) * (1 + 1e-6), omega=float(r["omega"]),
+                                               phi=0.1, alpha=0.8, alpha0=0.9)
+        assert r["above"] == ("BNE" if lam > 0 else "RBNE")

@@ -1,17 +1,26 @@
 """The ``granseg simulate`` subcommand: run a scene (or sweep) and print its headline.
 
     granseg simulate SCENE.toml|NAME [--set key=value ...] [--json] [--out DIR]
-                     [--resume] [--threads N] [--scheduler tcp://...] [--workers N]
+                     [--resume] [--force] [--threads N] [--scheduler tcp://...] [--workers N]
 
-Two geometries: a homogeneous box (the default; prints gamma, D0*, T, zeta*, a2 with
-their standard errors) and, for a scene with a [geometry] section, a slab between walls at
-different temperatures or a periodic box resolved along z (prints Lambda with its error
-and status, gamma, the bulk's phi and the theory's Lambda at the compared Sonine orders).
+Two geometries: a homogeneous box (the default; prints gamma and D0* beside the theory,
+gamma of (n4.1) and D0* at the default Sonine order, with the distance in standard errors,
+then T, zeta*, a2) and, for a scene with a [geometry] section, a slab between walls at
+different temperatures or a periodic box resolved along z (prints Lambda with its error and
+status beside the default order's Lambda at the bulk's phi, gamma, the bulk's phi and the
+theory's Lambda at the compared Sonine orders). Built-in scenes: fign2, mu2, mu15 (the
+paper's homogeneous sweeps) and slab-demo (a small slab, seconds).
+
+A slab scene is checked before it runs (granseg.dsmc.preflight): one whose cold wall would
+pack beyond the allowed solid fraction is refused with the reason, and a long run prints its
+steps, particle-steps and an estimate of its time first.
+
 One line per point of a sweep; --json prints the results' summaries (the keys of
 result.json). Writes result.json, checkpoint.npz and timeseries.csv (homogeneous) or
-profiles.csv (slab) per point under --out (default ./granseg-runs). Bad input, and OS
-errors (an --out that is a file, an unreachable --scheduler, out of memory): one line on
-stderr, exit code 2.
+profiles.csv (slab; `granseg plot RUN_DIR` draws it) per point under --out/<point name>
+(default ./granseg-runs). A stored run of the same name but other parameters is refused:
+another --out keeps both, --force replaces it. Bad input, and OS errors (an --out that is a
+file, an unreachable --scheduler, out of memory): one line on stderr, exit code 2.
 """
 from __future__ import annotations
 
@@ -40,6 +49,9 @@ def add_parser(subparsers: "argparse._SubParsersAction") -> argparse.ArgumentPar
     p.add_argument("--json", action="store_true", help="print the results as JSON on stdout")
     p.add_argument("--out", default="granseg-runs", help="output directory (default ./granseg-runs)")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoints in --out")
+    p.add_argument("--force", action="store_true",
+                   help="replace a stored run of the same name but other parameters (without "
+                        "it such a run is refused: runs are not overwritten silently)")
     p.add_argument("--scheduler", default=None,
                    help="Dask scheduler address (tcp://host:port) for sweeps (an unreachable "
                         "one is an error after a few seconds)")
@@ -75,6 +87,7 @@ def run(args: argparse.Namespace) -> int:
     """Execute ``simulate``; returns the exit code (2 on bad input or an OS error)."""
     from .campaign import check_workers, expand, run_campaign
     from .dispatch import simulate
+    from .outputs import refuse_overwrite
     from .threads import check_threads
 
     try:
@@ -82,6 +95,9 @@ def run(args: argparse.Namespace) -> int:
         check_threads(args.threads)
         overrides = _overrides(args.overrides)
         points = expand(args.scene, overrides)
+        if not (args.resume or args.force):
+            for sc in points:
+                refuse_overwrite(args.out, sc)
         try:  # fail early, and by name, on an unusable --out
             Path(args.out).mkdir(parents=True, exist_ok=True)
         except OSError as exc:

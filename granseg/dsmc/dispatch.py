@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 from typing import Any, Mapping, Union
 
-from . import checkpoint
+from . import checkpoint, preflight
 from .homogeneous.analysis import Result
 from .scene import Scene, load_scene
 from .slab.result import SlabResult
@@ -43,6 +43,7 @@ def simulate(scene: "Scene | str | Path | Mapping[str, Any]", *,
     if sc.is_sweep:
         raise ValueError(f"scene {sc.name!r} declares a sweep over {sorted(sc.sweep)}; "
                          "run it with granseg.dsmc.run_campaign (or the CLI)")
+    preflight.check(sc, announce=progress)  # refuse what cannot finish; a long run's cost
     wing = importlib.import_module(GEOMETRIES[sc.geometry])
     return wing.run(sc, out=out, resume=resume, progress=progress, max_blocks=max_blocks,
                     threads=threads)

@@ -19,6 +19,7 @@ nu = n sigma^(d-1) sqrt(2 T/m) at the thermostat's target temperature (see docs/
 from __future__ import annotations
 
 import copy
+import difflib
 import itertools
 import math
 import tomllib
@@ -76,6 +77,11 @@ def _check(cond: bool, key: str, allowed: str, value: Any) -> None:
         raise ValueError(f"{key} = {value!r} is invalid; allowed: {allowed}")
 
 
+#: The keys that take integers (an exactly integral float such as 1e4 is taken as one).
+INTEGER_KEYS = (("budget", "particles"), ("budget", "intruders"), ("budget", "seed"),
+                ("budget", "batches"), ("budget", "group_size"), ("observables", "subensembles"))
+
+
 def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
     """Range checks of one resolved parameter point (the messages name key and range)."""
     sy, b, ob = s["system"], s["budget"], s["observables"]
@@ -93,9 +99,7 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
         _check(isinstance(s["effects"][k], bool), f"effects.{k}", "true or false", s["effects"][k])
     for k in ("gamma", "D0", "cooling_rate", "a2", "recollisions"):
         _check(isinstance(ob[k], bool), f"observables.{k}", "true or false", ob[k])
-    for section, k in [("budget", "particles"), ("budget", "intruders"), ("budget", "seed"),
-                       ("budget", "batches"), ("budget", "group_size"),
-                       ("observables", "subensembles")]:
+    for section, k in INTEGER_KEYS:
         x = s[section][k]
         _check(isinstance(x, int) and not isinstance(x, bool), f"{section}.{k}", "an integer", x)
     _check(b["particles"] >= 2, "budget.particles", ">= 2", b["particles"])
@@ -137,7 +141,9 @@ def _validate_point(s: Mapping[str, Mapping[str, Any]]) -> None:
         _check(seg >= 2 * b["sample_every"], "observables.msd_segment",
                ">= 2 * budget.sample_every", seg)
         _check(fit < seg, "observables.msd_fit_from", "[0, observables.msd_segment)", fit)
-        _check(seg <= b["duration"], "observables.msd_segment", "<= budget.duration", seg)
+        _check(seg <= b["duration"], "budget.duration",
+               f">= observables.msd_segment = {seg:g} (one MSD segment must fit in the "
+               "production; or lower observables.msd_segment)", b["duration"])
         _check(ob["subensembles"] <= b["intruders"], "observables.subensembles",
                "<= budget.intruders", ob["subensembles"])
 
@@ -255,6 +261,10 @@ def from_dict(raw: Mapping[str, Any]) -> Scene:
             if key not in defaults:
                 raise ValueError(f"unknown key '{section}.{key}'; allowed: {sorted(defaults)}")
         spec[section] = {**defaults, **dict(given)}
+    for section, k in INTEGER_KEYS:  # 1e4 is an integer; 1.5 stays a float and is refused
+        x = spec[section][k]
+        if isinstance(x, float) and x.is_integer() and abs(x) < 2 ** 53:
+            spec[section][k] = int(x)
     sweep = dict(raw.get("sweep", {}) or {})
     for k, v in sweep.items():
         if k not in SWEEPABLE:
@@ -340,13 +350,26 @@ def _set_dotted(raw: dict[str, Any], key: str, value: Any) -> None:
             raise ValueError(f"unknown key 'sweep.{sub}'; sweepable: {sorted(SWEEPABLE)}")
     elif section not in (all_ := {**DEFAULTS, **SLAB_DEFAULTS, **OPTIONAL_DEFAULTS}) \
             or sub not in all_[section]:
-        raise ValueError(f"unknown key '{section}.{sub}'; sections: {sorted(all_)}")
+        raise ValueError(_unknown_key(section, sub, all_))
     raw.setdefault(section, {})
     raw[section][sub] = value
     if section == "system" and sub in raw.get("sweep", {}):
         raw["sweep"].pop(sub)  # an explicit value replaces the sweep over that key
         if not raw["sweep"]:
             raw.pop("sweep")
+
+
+def _unknown_key(section: str, sub: str, sections: Mapping[str, Mapping[str, Any]]) -> str:
+    """The message for an unknown --set key: the nearest known key, the sections, and the
+    keys of the section meant."""
+    keys = [f"{s}.{k}" for s, d in sections.items() for k in d]
+    near = difflib.get_close_matches(f"{section}.{sub}", keys, n=1, cutoff=0.75)
+    meant = section if section in sections else (near[0].split(".")[0] if near else None)
+    text = f"unknown key '{section}.{sub}'" + (f" (did you mean {near[0]!r}?)" if near else "")
+    text += f"; sections: {sorted(sections)}"
+    if meant:
+        text += f"; keys of [{meant}]: {', '.join(sorted(sections[meant]))}"
+    return text
 
 
 def parse_value(text: str) -> Any:

@@ -110,7 +110,7 @@ def build_fig34_enskog(out: Path, budget: str = "fast", progress=None) -> Figure
             ls = res.numbers[f"phi={ph:g}"][n]["largest_shift"]
             header.append(f"phi = {ph:g}, Sonine {n}: largest shift of the lowest boundary M_standard/M_revised = "
                           f"{ls['ratio']:.4f} at omega = {ls['omega']:.3g}")
-    rows = ((series_name(p, e, n), k, w, m, int(r), b.above)
+    rows = ((series_name(p, e, n), k, w, m, int(r), lab)
             for (p, e, n), pd in dias.items() for k, b in enumerate(pd.branches)
-            for w, m, r in zip(b.omega, b.M, b.refined))
+            for w, m, r, lab in zip(b.omega, b.M, b.refined, b.labels))
     return finish(res, out, fig, [], PHASE_COLUMNS, header, rows=rows)

@@ -120,8 +120,8 @@ def plot(ax, dias: dict[str, PhaseDiagram], curves=(), shade: str | None = None)
 def phase_rows(dias: dict[str, PhaseDiagram]):
     for name, pd in dias.items():
         for k, b in enumerate(pd.branches):
-            for w, m, r in zip(b.omega, b.M, b.refined):
-                yield (name, k, w, m, int(r), b.above)
+            for w, m, r, above in zip(b.omega, b.M, b.refined, b.labels):
+                yield (name, k, w, m, int(r), above)
 
 
 PHASE_COLUMNS = ("series", "branch", "omega", "M", "refined", "above")
@@ -131,9 +131,11 @@ _REFINED_NOTE = "refined: 1 = brentq in M at fixed omega (|dM| <= 1e-9), 2 = in 
 def _header(name: str, params: dict, dias: dict[str, PhaseDiagram], d: int = 3) -> list[str]:
     equations = sorted({pd.settings["enskog"] for pd in dias.values()}) or [DEFAULT_ENSKOG]
     lines = [f"figure {name}: Lambda = 0 boundaries in the (omega = sigma0/sigma, M = m0/m) plane; "
-             f"d={d}, alpha0=alpha, " + ", ".join(f"{k}={v:g}" for k, v in params.items()),
+             f"d={d}, " + ("alpha0=alpha, " if "alpha0" not in params else "")
+             + ", ".join(f"{k}={v:g}" for k, v in params.items()),
              "kinetic equation: " + "; ".join(ENSKOG_LABELS[e] for e in equations),
-             "columns: series, branch, omega, M, refined, above (region label just above the branch)",
+             "columns: series, branch, omega, M, refined, above (the region just above this point: the sign "
+             "of Lambda at (omega, M (1 + 1e-6)))",
              _REFINED_NOTE]
     lines += [f"{n}: {pd.describe()}; region fractions {pd.region_fractions()}" for n, pd in dias.items()]
     return lines

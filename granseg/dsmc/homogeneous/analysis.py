@@ -7,6 +7,8 @@ from typing import ClassVar
 
 import numpy as np
 
+from ...parameters import DEFAULT_ORDER
+from ..compare import homogeneous_theory, versus
 from ..results import RunResult, value_and_error
 from ..scene import Scene
 from ..statistics import batch_mean, batch_ratio, msd_slopes, production_batches
@@ -42,13 +44,20 @@ class Result(RunResult):
     nu_coll_gas: float = math.nan
     nu_coll_intruder: float = math.nan
     recollision_fraction: float = math.nan  # only with observables.recollisions
+    #: the theory at the scene's point (granseg.dsmc.compare.homogeneous_theory): gamma of
+    #: (n4.1), D0* at the default Sonine order; NaN without the thermostat
+    gamma_theory: float = math.nan
+    D0_star_theory: float = math.nan
     timeseries: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
 
     def headline(self) -> str:
-        """gamma, D0*, T, zeta*, a2 with their errors."""
+        """gamma, D0* (each beside its theory and the distance in sigma), T, zeta*, a2 with
+        their errors."""
         f = value_and_error
-        return (f"{self.name}: gamma = {f(self.gamma, self.gamma_err)}   "
-                f"D0* = {f(self.D0_star, self.D0_star_err)}   T = {f(self.T, self.T_err)}   "
+        g = versus(self.gamma, self.gamma_err, self.gamma_theory, "(n4.1)")
+        d0 = versus(self.D0_star, self.D0_star_err, self.D0_star_theory, f"[{DEFAULT_ORDER}]")
+        return (f"{self.name}: gamma = {f(self.gamma, self.gamma_err)}{g}   "
+                f"D0* = {f(self.D0_star, self.D0_star_err)}{d0}   T = {f(self.T, self.T_err)}   "
                 f"zeta* = {f(self.zeta_star, self.zeta_star_err)}   a2 = {f(self.a2, self.a2_err)}")
 
 
@@ -107,6 +116,7 @@ def analyse(sc: Scene, su: Setup, spec: KernelSpec, st: dict[str, np.ndarray],
     b, ob = sc["budget"], sc["observables"]
     res = Result(scene=sc.to_dict(), seed=b["seed"], operators=spec.operators,
                  complete=complete, timeseries=arrs, steps=int(st["step"]))
+    res.gamma_theory, res.D0_star_theory = homogeneous_theory(res.scene)
     c, _ = totals(st)
     coll = c[COUNTS.coll_gg] + c[COUNTS.coll_ig]
     res.collisions = int(coll)

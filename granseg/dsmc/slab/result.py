@@ -7,6 +7,8 @@ from typing import ClassVar
 
 import numpy as np
 
+from ...parameters import DEFAULT_ORDER
+from ..compare import versus
 from ..results import RunResult, value_and_error
 
 
@@ -65,12 +67,16 @@ class SlabResult(RunResult):
     profiles: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
 
     def headline(self) -> str:
-        """Lambda ± error with its status (and the error's flag), gamma, the bulk's phi, and
-        the theory's Lambda at the compared Sonine orders."""
+        """Lambda ± error with its status (and the error's flag) beside the theory at the
+        default Sonine order and the distance in sigma, gamma beside (n4.1), the bulk's phi,
+        and the theory's Lambda at the compared Sonine orders."""
         f = value_and_error
         status = self.Lambda_status + (f"; {self.Lambda_error_flag}" if self.Lambda_error_flag
                                        else "")
+        lam = versus(self.Lambda, self.Lambda_err,
+                     self.Lambda_theory.get(str(DEFAULT_ORDER), math.nan), f"[{DEFAULT_ORDER}]")
+        gam = versus(self.gamma, self.gamma_err, self.gamma_theory, "(n4.1)")
         theory = ", ".join(f"[{k}] {v:.4g}" for k, v in self.Lambda_theory.items()) or "-"
-        return (f"{self.name}: Lambda = {f(self.Lambda, self.Lambda_err)} ({status})   "
-                f"gamma = {f(self.gamma, self.gamma_err)}   phi_bulk = {self.phi_bulk:.4g}   "
+        return (f"{self.name}: Lambda = {f(self.Lambda, self.Lambda_err)}{lam} ({status})   "
+                f"gamma = {f(self.gamma, self.gamma_err)}{gam}   phi_bulk = {self.phi_bulk:.4g}   "
                 f"theory Lambda {theory}")
