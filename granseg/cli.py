@@ -21,6 +21,8 @@ import argparse
 import json
 import math
 import sys
+
+import numpy as np
 from pathlib import Path
 
 from .dsmc import cli as dsmc_cli
@@ -147,23 +149,37 @@ def _add_phase(sub) -> None:
     p.add_argument("--no-dgamma", action="store_true", help="drop d gamma/d phi (Ref. [G08])")
     p.add_argument("--equipartition", action="store_true", help="impose T0 = T")
     _add_enskog(p)
+    p.add_argument("--omega-range", type=float, nargs=2, default=None, metavar=("LO", "HI"),
+                   help="window in sigma0/sigma (default 0.5 5, the figures')")
+    p.add_argument("--M-range", type=float, nargs=2, default=None, metavar=("LO", "HI"),
+                   help="window in m0/m, log axis (default 0.1 100, the figures')")
     p.add_argument("--out", default=figures_cli.DEFAULT_OUT,
-                   help=f"output directory (default ./{figures_cli.DEFAULT_OUT})")
+                   help=f"output directory (default ./{figures_cli.DEFAULT_OUT}; checked first)")
     p.set_defaults(func=_phase)
 
 
 def _phase(args: argparse.Namespace) -> int:
     """Draw the diagram (PNG + CSV) and print the boundary at a few omega."""
-    from .figures.phase import build_phase
+    from .figures.phase import M_RANGE, OMEGA_RANGE, build_phase
 
     pd, png, csv = build_phase(Path(args.out), d=args.d, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
                                gstar=args.gstar, order=args.order, dgamma=not args.no_dgamma,
                                equipartition=args.equipartition,
-                               enskog=DEFAULT_ENSKOG if args.enskog is None else args.enskog)
+                               enskog=DEFAULT_ENSKOG if args.enskog is None else args.enskog,
+                               omega_range=tuple(args.omega_range or OMEGA_RANGE),
+                               M_range=tuple(args.M_range or M_RANGE))
     print(f"{png}\n{csv}\n{ENSKOG_LABELS[pd.settings['enskog']]}: {pd.describe()}")
-    for w in (1.0, 2.0, 3.0, 4.0):
+    lo, hi = float(pd.omega[0]), float(pd.omega[-1])
+    for w in [w for w in (1.0, 2.0, 3.0, 4.0) if lo <= w <= hi] or np.linspace(lo, hi, 4):
         roots = pd.boundary_at(w)
         print(f"  omega = {w:g}: M on the boundary = {', '.join(f'{m:.8g}' for m in roots) or 'none'}")
+    return 0
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from .figures.slab_profiles import plot_run
+
+    print(plot_run(args.run_dir))
     return 0
 
 
@@ -232,6 +248,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help=f"output directory (default ./{figures_cli.DEFAULT_OUT})")
     v.set_defaults(func=_convergence)
     _add_cost(sub)
+    pl = sub.add_parser("plot", help="the picture of a slab run: profiles n, n0, T, T0 against z and "
+                        "ln(n0/n) against ln T with the bulk's fit (RUN_DIR/profiles.png)")
+    pl.add_argument("run_dir", metavar="RUN_DIR", help="a slab run's directory, e.g. granseg-runs/slab-demo")
+    pl.set_defaults(func=_plot)
     figures_cli.add_parser(sub)
     dsmc_cli.add_parser(sub)
     return parser

@@ -63,4 +63,6 @@ def test_slab_checkpoints_do_not_run_the_analysis(tmp_path, monkeypatch):
     scene = {**SLAB, "budget": {**SLAB["budget"], "checkpoint_every": 1e-9}}
     simulate(scene, out=tmp_path, progress=False)
     assert len(calls) == 1
-    assert (tmp_path / "rs" / "profiles.csv").read_text().count("\n") == 1 + 24
+    text = (tmp_path / "rs" / "profiles.csv").read_text()
+    rows = [x for x in text.splitlines() if not x.startswith("#")]  # '#': the units header
+    assert len(rows) == 1 + 24 and text.endswith("\n")

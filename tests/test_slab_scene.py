@@ -84,7 +84,8 @@ def test_slab_resume_is_bit_identical(tmp_path):
     assert a == b
     for k, v in full.profiles.items():
         np.testing.assert_array_equal(rest.profiles[k], v, err_msg=k)
-    lines = (tmp_path / "b" / "slab_small" / "profiles.csv").read_text().splitlines()
+    lines = [x for x in (tmp_path / "b" / "slab_small" / "profiles.csv").read_text().splitlines()
+             if not x.startswith("#")]  # the comment lines state the units
     assert lines[0].startswith("z,lambda,n,n_err") and len(lines) == 1 + 24
     assert json.loads((tmp_path / "b" / "slab_small" / "result.json").read_text())["Lambda"] \
         == full.Lambda

@@ -13,6 +13,22 @@ import sys
 
 DEFAULT_OUT = "granseg-figures"
 
+#: The paper's figure numbers (the order of its figures) of the figure names; the names are
+#: the paper's LaTeX labels. The rest are this package's additions beside them.
+PAPER_NUMBERS = {"fign1": "Fig. 1: Delta = -phi d gamma/d phi against phi",
+                 "fign2": "Fig. 2: gamma against alpha", "mu2": "Fig. 3: D0(alpha)/D0(1), M = 1/8, 2",
+                 "mu15": "Fig. 4: D0(alpha)/D0(1), M = 1/5, 1/2",
+                 "fig2": "Fig. 5: Lambda against sigma0/sigma (phi = 0)",
+                 "fig3": "Fig. 6: phase diagram phi = 0.1", "fig4": "Fig. 7: phase diagram phi = 0.5",
+                 "fig5": "Fig. 8: phase diagram |g*| -> inf", "fig6": "Fig. 9: phase diagrams, alpha = 0.5, 0.9"}
+
+
+def _figure_epilog() -> str:
+    from . import REGISTRY
+
+    rows = [f"  {n:<13} {PAPER_NUMBERS.get(n, 'not in the paper: ' + REGISTRY[n][1])}" for n in _names()]
+    return "figures (name, the paper's figure):\n" + "\n".join(rows)
+
 
 def _names():
     from . import NAMES
@@ -22,8 +38,10 @@ def _names():
 
 def add_parser(sub) -> None:
     """Register the subcommands on the ``granseg`` subparsers object."""
-    f = sub.add_parser("figure", help="one figure of the paper: PNG + CSV")
-    f.add_argument("name", choices=_names(), help="the paper's figure label")
+    f = sub.add_parser("figure", help="one figure of the paper: PNG + CSV",
+                       epilog=_figure_epilog(), formatter_class=argparse.RawDescriptionHelpFormatter)
+    f.add_argument("name", choices=_names(), metavar="NAME",
+                   help="the paper's figure label (list below)")
     _out_budget(f)
     f.set_defaults(func=_figure)
 

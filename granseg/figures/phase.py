@@ -189,23 +189,32 @@ def build_fig6(out, budget="fast", progress=None):
 
 def build_phase(out: Path, *, phi: float, alpha: float, alpha0=None, gstar: float = 0.0,
                 order: int = DEFAULT_ORDER, dgamma: bool = True, equipartition: bool = False,
-                grid=GRID, d: int = 3, enskog: str = DEFAULT_ENSKOG) -> tuple[PhaseDiagram, Path, Path]:
+                grid=GRID, d: int = 3, enskog: str = DEFAULT_ENSKOG,
+                omega_range: tuple[float, float] = OMEGA_RANGE,
+                M_range: tuple[float, float] = M_RANGE) -> tuple[PhaseDiagram, Path, Path]:
     """``granseg phase``: one diagram, PNG + CSV named by its parameters (d = 2: "_d2" in the
-    name; the standard Enskog equation: "_standard")."""
+    name; the standard Enskog equation: "_standard"; a window other than the figures':
+    "_w<lo>-<hi>_M<lo>-<hi>"). out must be a directory (or not exist yet): checked before the
+    diagram is computed."""
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"--out {str(out)!r} is a file, not a directory")
     pd = phase_diagram(d, phi, alpha, alpha0, gstar, order, dgamma=dgamma, equipartition=equipartition,
-                       enskog=enskog, omega_range=OMEGA_RANGE, M_range=M_RANGE, grid=grid)
+                       enskog=enskog, omega_range=omega_range, M_range=M_range, grid=grid)
     s = pd.settings
     g = "-inf" if math.isinf(s["gstar"]) else f"{s['gstar']:g}"
     stem = (f"phase{'' if d == 3 else f'_d{d}'}_phi{s['phi']:g}_alpha{s['alpha']:g}_alpha0{s['alpha0']:g}_g{g}_order{order}"
             f"{'' if dgamma else '_nodgamma'}{'_equipartition' if equipartition else ''}"
             f"{'' if enskog == DEFAULT_ENSKOG else f'_{enskog}'}")
-    label = {1: SONINE1, 2: SONINE2}.get(order, f"Sonine {order}")
+    if (tuple(omega_range), tuple(M_range)) != (OMEGA_RANGE, M_RANGE):
+        stem += f"_w{omega_range[0]:g}-{omega_range[1]:g}_M{M_range[0]:g}-{M_range[1]:g}"
+    label = "Lambda = 0 (" + {1: SONINE1, 2: SONINE2}.get(order, f"Sonine {order}")
     if not dgamma:
         label += ", d gamma/d phi = 0"
     if equipartition:
         label += ", T0 = T"
     if enskog != DEFAULT_ENSKOG:
         label += f", {ENSKOG_LABELS[enskog]}"
+    label += ")"
     dias = {label: pd}
     fig, (ax,) = agg_figure(width=5.4, height=4.9)
     plot(ax, dias)
