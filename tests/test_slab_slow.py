@@ -7,7 +7,7 @@
     cell-size error is ~ (32/(225 pi))(dz/lambda)^2 (Alexander, Garcia & Alder 1998), 0.2 % at
     dz = lambda/5 (cold side; the in-cell transfer it comes from is seen at that size as the
     cell sample's flux falling 0.5 % short of the crossings at dz = lambda/3, 0.1 % at
-    lambda/6: docs/FINDINGS.md F16), the time-step error ~0.1 % at c dt/lambda = 0.1.
+    lambda/6: docs/findings/F16.md), the time-step error ~0.1 % at c dt/lambda = 0.1.
 (3) Elastic light tracer, no thermostat, from two starting profiles either side of the
     answer (Lambda_start = 0 and 2 Lambda[6]): both end at the converged Sonine value (order 6,
     the classical rigid-sphere tracer value), with errors small enough to exclude the second
@@ -17,14 +17,14 @@
 (6) Gravity at phi = 0, g* ~ -1.7: sign(Lambda) = sign(gamma - M) by > 5 sigma, with the
     measured Lambda within 3.5 sigma + 10 % of the second Sonine's at the bulk-mean g* (the
     10 %: g* varies along the slab, so the fit and the mean-g* theory weigh it differently).
-Scenes: granseg.dsmc.slab_checks, budget "long" (what python -m tools.slab_checks stores).
+Scenes: granseg.campaigns.slab_checks, budget "long" (what python -m tools.slab_checks stores).
 """
 import math
 
 import pytest
 
 from granseg.dsmc import simulate
-from granseg.dsmc import slab_checks
+from granseg.campaigns import slab_checks
 
 pytestmark = pytest.mark.slow
 
