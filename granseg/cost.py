@@ -395,7 +395,7 @@ def chart(table: list[dict[str, Any]], path: Path, name: str, point: dict[str, A
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7.5, 5))
+    fig, ax = plt.subplots(figsize=(10.5, 5))  # the right third holds the legend
     timing_marker = {"warm vector/pt": "x", "warm scalar": "o", "cold": "s"}
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     seen: set[str] = set()
@@ -439,9 +439,10 @@ def chart(table: list[dict[str, Any]], path: Path, name: str, point: dict[str, A
     ax.set_yscale("log")
     ax.set_xlabel("seconds (wall, this machine): x warm vectorised per point, o warm scalar, s cold")
     ax.set_ylabel("relative error")
-    ax.set_title(f"{name}: " + ", ".join(f"{k}={v:.4g}" for k, v in point.items()
-                                          if v is not None and k != "d"), fontsize=9)
-    ax.legend(fontsize=7, loc="best")
+    ax.set_title(f"{name}: d={point.get('d') or 3}, " + ", ".join(
+        f"{k}={v:.4g}" for k, v in point.items() if v is not None and k != "d"), fontsize=9)
+    # the legend beside the axes, off the markers
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     tmp = path.with_name(path.stem + ".tmp.png")

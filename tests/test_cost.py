@@ -126,3 +126,23 @@ def test_markdown_report_holds_the_table_rows_one_section_per_scene(tiny, tmp_pa
 def test_markdown_option_is_accepted_and_bad_input_still_exits_2(capsys):
     assert cli.main(["cost", "nope", "--markdown", "unused.md"]) == 2
     assert capsys.readouterr().err.strip().startswith("granseg: error:")
+
+
+def test_chart_legend_is_off_the_markers_and_the_title_names_d(tmp_path, monkeypatch):
+    import matplotlib.pyplot as plt
+
+    from granseg import cost
+
+    figs = []
+    monkeypatch.setattr(plt, "close", lambda fig=None: figs.append(fig))
+    table = [{"method": "Sonine 1 (warm scalar)", "quantity": "D0*", "seconds": 1e-6,
+              "rel_error": 0.02, "error_kind": ""},
+             {"method": "Sonine 4 (cold)", "quantity": "Lambda", "seconds": 1.0,
+              "rel_error": 0.001, "error_kind": ""}]
+    cost.chart(table, tmp_path / "c.png", "pt", {"d": 2, "M": 2.0, "omega": 1.0})
+    (fig,) = figs
+    ax = fig.axes[0]
+    assert ax.get_title().startswith("pt: d=2, M=2")
+    fig.canvas.draw()
+    legend, frame = ax.get_legend().get_window_extent(), ax.get_window_extent()
+    assert legend.x0 >= frame.x1  # beside the axes: it covers no marker

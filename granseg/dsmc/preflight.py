@@ -34,10 +34,10 @@ from .scene import Scene
 
 #: Particle-steps per second on one core (NUMBA_NUM_THREADS=1), measured with
 #: granseg.dsmc.simulate on the project's machine (docs/DSMC.md, "Cost before a run"):
-#: homogeneous dense box 4000 particles 1.7e7; dilute slab 8000 particles 2.0e7 and 50 000
-#: particles 1.1e7; Enskog slab (phi = 0.1) 8000 particles 3.5e6. The smaller of each pair
-#: is taken: an estimate that errs long.
-RATES = {"homogeneous": 1.0e7, "slab": 1.0e7, "periodic": 1.0e7, "enskog": 3.0e6}
+#: homogeneous dense box 4000 particles 1.7e7; dilute slab 8000 particles 2.4e7 and 50 000
+#: particles 1.7e7; Enskog slab (phi = 0.1) 8000 particles 2.6e6. Each constant is below
+#: its measurements: an estimate that errs long.
+RATES = {"homogeneous": 1.0e7, "slab": 1.0e7, "periodic": 1.0e7, "enskog": 2.5e6}
 #: Runs estimated longer than this (seconds) print their cost first.
 LONG_RUN = 60.0
 #: Runs estimated longer than this (a week on one core) are refused.
