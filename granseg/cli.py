@@ -12,6 +12,10 @@
         in granseg/dsmc/cli.py
     granseg cost [SCENE | --M --omega --phi --alpha ...] [--quick] [--out DIR] [--markdown PATH]
         what accuracy costs in time (granseg/cost.py)
+    granseg plot RUN_DIR                        (a slab run's profiles.png; granseg/figures/slab_profiles.py)
+    granseg --version
+
+coeffs prints Lambda at g* = 0 unless --gstar is given, with a one-line BNE/RBNE verdict.
 
 Bad input prints one line ``granseg: error: ...`` and exits with status 2.
 """
@@ -234,7 +238,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="granseg", description="Segregation of an intruder in a heated granular dense gas.")
     parser.add_argument("--version", action="version", version=f"granseg {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    c = sub.add_parser("coeffs", help="temperature ratio, D0*, D*, D^T* (and Lambda) at one point")
+    c = sub.add_parser("coeffs", help="temperature ratio, D0*, D*, D^T* and Lambda (BNE or RBNE) at one point")
     _add_physics(c)
     c.add_argument("--gstar", type=_gstar, default=None,
                    help="reduced gravity g* <= 0, or -inf (default 0); -inf prints lim Lambda/|g*| "

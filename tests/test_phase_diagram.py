@@ -141,18 +141,19 @@ def test_cli_phase_bad_input_is_one_line_exit_2(tmp_path, capsys):
 
 def test_phase_csv_label_is_the_sign_of_lambda_at_each_point(tmp_path):
     """Every stored point's `above` is the sign of Lambda just above it, evaluated here;
-    the header states the real alpha0. fig3's window at alpha = 0.8 folds (BNE above one
-    edge, RBNE above the other), so one label per branch would be wrong somewhere."""
+    the header states the real alpha0. At phi = 0.1, alpha = 0.5, alpha0 = 0.6 the boundary
+    folds (BNE above one edge, RBNE above the other), so one label per branch, as before,
+    is wrong on one edge."""
     import csv as _csv
 
     from granseg.figures.phase import build_phase
 
-    pd, _, path = build_phase(tmp_path, phi=0.1, alpha=0.8, alpha0=0.9, grid=(60, 60))
+    pd, _, path = build_phase(tmp_path, phi=0.1, alpha=0.5, alpha0=0.6, grid=(60, 60))
     text = path.read_text()
-    assert "alpha0=0.9" in text and "alpha0=alpha" not in text
+    assert "alpha0=0.6" in text and "alpha0=alpha" not in text
     rows = list(_csv.DictReader(line for line in text.splitlines() if not line.startswith("#")))
-    assert rows
+    assert {r["above"] for r in rows} == {"BNE", "RBNE"} and len({r["branch"] for r in rows}) == 1
     for r in rows:
         lam = granseg.thermal_diffusion_factor(M=float(r["M"]) * (1 + 1e-6), omega=float(r["omega"]),
-                                               phi=0.1, alpha=0.8, alpha0=0.9)
+                                               phi=0.1, alpha=0.5, alpha0=0.6)
         assert r["above"] == ("BNE" if lam > 0 else "RBNE")
