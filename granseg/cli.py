@@ -12,6 +12,10 @@
         in granseg/dsmc/cli.py
     granseg cost [SCENE | --M --omega --phi --alpha ...] [--quick] [--out DIR] [--markdown PATH]
         what accuracy costs in time (granseg/cost.py)
+    granseg plot RUN_DIR                        (a slab run's profiles.png; granseg/figures/slab_profiles.py)
+    granseg --version
+
+coeffs prints Lambda at g* = 0 unless --gstar is given, with a one-line BNE/RBNE verdict.
 
 Bad input prints one line ``granseg: error: ...`` and exits with status 2.
 """
@@ -21,6 +25,8 @@ import argparse
 import json
 import math
 import sys
+
+import numpy as np
 from pathlib import Path
 
 from .dsmc import cli as dsmc_cli
@@ -62,31 +68,48 @@ def _add_physics(p: argparse.ArgumentParser) -> None:
     _add_enskog(p)
 
 
+def verdict(lam: float, gstar: float) -> str:
+    """One line: the sign of Lambda and what it means ("Lambda = 0.28 > 0: BNE, the
+    intruder rises"); at g* = -inf the number is lim Lambda/|g*|, which has Lambda's sign."""
+    name = "Lambda/|g*|" if math.isinf(gstar) else "Lambda"
+    if lam > 0:
+        return f"{name} = {lam:.4g} > 0: BNE, the intruder rises"
+    if lam < 0:
+        return f"{name} = {lam:.4g} < 0: RBNE, the intruder sinks"
+    return f"{name} = 0: on the BNE/RBNE boundary"
+
+
 def _coeffs(args: argparse.Namespace) -> int:
     from .coefficients import coefficients_and_lambda
 
+    gstar = 0.0 if args.gstar is None else args.gstar
+    enskog = DEFAULT_ENSKOG if args.enskog is None else args.enskog
     c, lam = coefficients_and_lambda(
         d=args.d, M=args.M, omega=args.omega, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
-        gstar=0.0 if args.gstar is None else args.gstar, order=args.order,
-        dgamma=not args.no_dgamma, equipartition=args.equipartition,
-        enskog=DEFAULT_ENSKOG if args.enskog is None else args.enskog)
+        gstar=gstar, order=args.order, dgamma=not args.no_dgamma, equipartition=args.equipartition,
+        enskog=enskog)
+    # the inputs as used (alpha0 resolved); JSON has no infinity, so g* = -inf is the string "-inf"
+    inputs = {"d": args.d, "M": args.M, "omega": args.omega, "phi": args.phi, "alpha": args.alpha,
+              "alpha0": args.alpha if args.alpha0 is None else args.alpha0,
+              "gstar": "-inf" if math.isinf(gstar) else gstar,
+              "dgamma": not args.no_dgamma, "equipartition": args.equipartition}
     result = c.as_dict()
-    if args.gstar is not None:
-        result["Lambda"] = float(lam)
+    lam_key = "Lambda_over_abs_gstar" if math.isinf(gstar) else "Lambda"
+    result[lam_key] = float(lam)
+    result["verdict"] = verdict(float(lam), gstar)
     if args.json:
-        if args.enskog is not None:  # echoed when chosen; the default output keeps its keys
-            result["enskog"] = c.enskog
-        print(json.dumps(result))
-    else:
-        default = " (the default: converged to 1 % in Lambda over the paper's figure windows)" \
-            if args.order == DEFAULT_ORDER else ""
-        print(f"{'Sonine order':>26} = {args.order}{default}")
-        print(f"{'kinetic equation':>26} = {ENSKOG_LABELS[c.enskog]}")
-        for k, v in result.items():
-            label = k
-            if k == "Lambda" and math.isinf(args.gstar):
-                label = "Lambda/|g*| (|g*| -> inf)"
+        print(json.dumps({"inputs": inputs, **result}))
+        return 0
+    default = " (the default: converged to 1 % in Lambda over the paper's figure windows)" \
+        if args.order == DEFAULT_ORDER else ""
+    print("inputs: " + ", ".join(f"{k} = {v}" for k, v in inputs.items()))
+    print(f"{'Sonine order':>26} = {args.order}{default}")
+    print(f"{'kinetic equation':>26} = {ENSKOG_LABELS[c.enskog]}")
+    for k, v in result.items():
+        if isinstance(v, float):
+            label = "Lambda/|g*| (|g*| -> inf)" if k == "Lambda_over_abs_gstar" else k
             print(f"{label:>26} = {v:.12g}")
+    print(result["verdict"])
     return 0
 
 
@@ -130,23 +153,37 @@ def _add_phase(sub) -> None:
     p.add_argument("--no-dgamma", action="store_true", help="drop d gamma/d phi (Ref. [G08])")
     p.add_argument("--equipartition", action="store_true", help="impose T0 = T")
     _add_enskog(p)
+    p.add_argument("--omega-range", type=float, nargs=2, default=None, metavar=("LO", "HI"),
+                   help="window in sigma0/sigma (default 0.5 5, the figures')")
+    p.add_argument("--M-range", type=float, nargs=2, default=None, metavar=("LO", "HI"),
+                   help="window in m0/m, log axis (default 0.1 100, the figures')")
     p.add_argument("--out", default=figures_cli.DEFAULT_OUT,
-                   help=f"output directory (default ./{figures_cli.DEFAULT_OUT})")
+                   help=f"output directory (default ./{figures_cli.DEFAULT_OUT}; checked first)")
     p.set_defaults(func=_phase)
 
 
 def _phase(args: argparse.Namespace) -> int:
     """Draw the diagram (PNG + CSV) and print the boundary at a few omega."""
-    from .figures.phase import build_phase
+    from .figures.phase import M_RANGE, OMEGA_RANGE, build_phase
 
     pd, png, csv = build_phase(Path(args.out), d=args.d, phi=args.phi, alpha=args.alpha, alpha0=args.alpha0,
                                gstar=args.gstar, order=args.order, dgamma=not args.no_dgamma,
                                equipartition=args.equipartition,
-                               enskog=DEFAULT_ENSKOG if args.enskog is None else args.enskog)
+                               enskog=DEFAULT_ENSKOG if args.enskog is None else args.enskog,
+                               omega_range=tuple(args.omega_range or OMEGA_RANGE),
+                               M_range=tuple(args.M_range or M_RANGE))
     print(f"{png}\n{csv}\n{ENSKOG_LABELS[pd.settings['enskog']]}: {pd.describe()}")
-    for w in (1.0, 2.0, 3.0, 4.0):
+    lo, hi = float(pd.omega[0]), float(pd.omega[-1])
+    for w in [w for w in (1.0, 2.0, 3.0, 4.0) if lo <= w <= hi] or np.linspace(lo, hi, 4):
         roots = pd.boundary_at(w)
         print(f"  omega = {w:g}: M on the boundary = {', '.join(f'{m:.8g}' for m in roots) or 'none'}")
+    return 0
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from .figures.slab_profiles import plot_run
+
+    print(plot_run(args.run_dir))
     return 0
 
 
@@ -170,7 +207,13 @@ def _convergence(args: argparse.Namespace) -> int:
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse with one-line errors (exit status 2) instead of usage dumps."""
+    """argparse with one-line errors (exit status 2) instead of usage dumps, and no prefix
+    matching (``--orde 3`` is an error, not ``--order 3``); the subcommands' parsers are of
+    this class too (argparse makes them of the parent's class)."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
 
     def error(self, message: str):  # type: ignore[override]
         self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
@@ -190,11 +233,16 @@ def _join_negative_values(argv: list[str]) -> list[str]:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from . import __version__
+
     parser = _Parser(prog="granseg", description="Segregation of an intruder in a heated granular dense gas.")
+    parser.add_argument("--version", action="version", version=f"granseg {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    c = sub.add_parser("coeffs", help="temperature ratio, D0*, D*, D^T* (and Lambda) at one point")
+    c = sub.add_parser("coeffs", help="temperature ratio, D0*, D*, D^T* and Lambda (BNE or RBNE) at one point")
     _add_physics(c)
-    c.add_argument("--gstar", type=_gstar, default=None, help="reduced gravity g* <= 0, or -inf; prints Lambda")
+    c.add_argument("--gstar", type=_gstar, default=None,
+                   help="reduced gravity g* <= 0, or -inf (default 0); -inf prints lim Lambda/|g*| "
+                        "(JSON key Lambda_over_abs_gstar), which has the sign of Lambda")
     c.add_argument("--json", action="store_true", help="print one JSON object")
     c.set_defaults(func=_coeffs)
     _add_phase(sub)
@@ -204,6 +252,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help=f"output directory (default ./{figures_cli.DEFAULT_OUT})")
     v.set_defaults(func=_convergence)
     _add_cost(sub)
+    pl = sub.add_parser("plot", help="the picture of a slab run: profiles n, n0, T, T0 against z and "
+                        "ln(n0/n) against ln T with the bulk's fit (RUN_DIR/profiles.png)")
+    pl.add_argument("run_dir", metavar="RUN_DIR", help="a slab run's directory, e.g. granseg-runs/slab-demo")
+    pl.set_defaults(func=_plot)
     figures_cli.add_parser(sub)
     dsmc_cli.add_parser(sub)
     return parser

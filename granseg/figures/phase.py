@@ -120,8 +120,8 @@ def plot(ax, dias: dict[str, PhaseDiagram], curves=(), shade: str | None = None)
 def phase_rows(dias: dict[str, PhaseDiagram]):
     for name, pd in dias.items():
         for k, b in enumerate(pd.branches):
-            for w, m, r in zip(b.omega, b.M, b.refined):
-                yield (name, k, w, m, int(r), b.above)
+            for w, m, r, above in zip(b.omega, b.M, b.refined, b.labels):
+                yield (name, k, w, m, int(r), above)
 
 
 PHASE_COLUMNS = ("series", "branch", "omega", "M", "refined", "above")
@@ -131,9 +131,11 @@ _REFINED_NOTE = "refined: 1 = brentq in M at fixed omega (|dM| <= 1e-9), 2 = in 
 def _header(name: str, params: dict, dias: dict[str, PhaseDiagram], d: int = 3) -> list[str]:
     equations = sorted({pd.settings["enskog"] for pd in dias.values()}) or [DEFAULT_ENSKOG]
     lines = [f"figure {name}: Lambda = 0 boundaries in the (omega = sigma0/sigma, M = m0/m) plane; "
-             f"d={d}, alpha0=alpha, " + ", ".join(f"{k}={v:g}" for k, v in params.items()),
+             f"d={d}, " + ("alpha0=alpha, " if "alpha0" not in params else "")
+             + ", ".join(f"{k}={v:g}" for k, v in params.items()),
              "kinetic equation: " + "; ".join(ENSKOG_LABELS[e] for e in equations),
-             "columns: series, branch, omega, M, refined, above (region label just above the branch)",
+             "columns: series, branch, omega, M, refined, above (the region just above this point: the sign "
+             "of Lambda at (omega, M (1 + 1e-6)))",
              _REFINED_NOTE]
     lines += [f"{n}: {pd.describe()}; region fractions {pd.region_fractions()}" for n, pd in dias.items()]
     return lines
@@ -187,23 +189,32 @@ def build_fig6(out, budget="fast", progress=None):
 
 def build_phase(out: Path, *, phi: float, alpha: float, alpha0=None, gstar: float = 0.0,
                 order: int = DEFAULT_ORDER, dgamma: bool = True, equipartition: bool = False,
-                grid=GRID, d: int = 3, enskog: str = DEFAULT_ENSKOG) -> tuple[PhaseDiagram, Path, Path]:
+                grid=GRID, d: int = 3, enskog: str = DEFAULT_ENSKOG,
+                omega_range: tuple[float, float] = OMEGA_RANGE,
+                M_range: tuple[float, float] = M_RANGE) -> tuple[PhaseDiagram, Path, Path]:
     """``granseg phase``: one diagram, PNG + CSV named by its parameters (d = 2: "_d2" in the
-    name; the standard Enskog equation: "_standard")."""
+    name; the standard Enskog equation: "_standard"; a window other than the figures':
+    "_w<lo>-<hi>_M<lo>-<hi>"). out must be a directory (or not exist yet): checked before the
+    diagram is computed."""
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"--out {str(out)!r} is a file, not a directory")
     pd = phase_diagram(d, phi, alpha, alpha0, gstar, order, dgamma=dgamma, equipartition=equipartition,
-                       enskog=enskog, omega_range=OMEGA_RANGE, M_range=M_RANGE, grid=grid)
+                       enskog=enskog, omega_range=omega_range, M_range=M_range, grid=grid)
     s = pd.settings
     g = "-inf" if math.isinf(s["gstar"]) else f"{s['gstar']:g}"
     stem = (f"phase{'' if d == 3 else f'_d{d}'}_phi{s['phi']:g}_alpha{s['alpha']:g}_alpha0{s['alpha0']:g}_g{g}_order{order}"
             f"{'' if dgamma else '_nodgamma'}{'_equipartition' if equipartition else ''}"
             f"{'' if enskog == DEFAULT_ENSKOG else f'_{enskog}'}")
-    label = {1: SONINE1, 2: SONINE2}.get(order, f"Sonine {order}")
+    if (tuple(omega_range), tuple(M_range)) != (OMEGA_RANGE, M_RANGE):
+        stem += f"_w{omega_range[0]:g}-{omega_range[1]:g}_M{M_range[0]:g}-{M_range[1]:g}"
+    label = "Lambda = 0 (" + {1: SONINE1, 2: SONINE2}.get(order, f"Sonine {order}")
     if not dgamma:
         label += ", d gamma/d phi = 0"
     if equipartition:
         label += ", T0 = T"
     if enskog != DEFAULT_ENSKOG:
         label += f", {ENSKOG_LABELS[enskog]}"
+    label += ")"
     dias = {label: pd}
     fig, (ax,) = agg_figure(width=5.4, height=4.9)
     plot(ax, dias)
