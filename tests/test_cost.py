@@ -47,7 +47,10 @@ def test_dsmc_error_falls_like_inverse_sqrt_cost(tiny):
     for q in ("gamma", "D0_star"):
         ratio = (a[f"{q}_err"] / a[q]) / (b[f"{q}_err"] / b[q])
         assert math.sqrt(work) / 2 < ratio < 2 * math.sqrt(work), (q, ratio)
-    assert b["seconds"] > a["seconds"]
+    # Wall seconds are recorded, not compared: on a shared 2-core host the larger rung ran
+    # in less wall time than the smaller one (0.50 s vs 0.71 s at load ~4), so an ordering
+    # of timings is a timed test; what accuracy costs is measured by `granseg cost` itself.
+    assert all(math.isfinite(r["seconds"]) and r["seconds"] > 0 for r in (a, b))
 
 
 def test_bias_rung_is_set_against_the_same_statistics(tiny):
