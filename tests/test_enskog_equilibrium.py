@@ -86,11 +86,11 @@ def _stored_fig3_scene():
 
 
 def test_stored_midpoint_scene_reruns_bit_identically():
-    """The stored scenes name equation = "standard"; run trimmed, the numbers are those of
-    the simulator before the rule was named (main at 6c08e2c, same trimmed scene without the
-    [enskog] section); the revised default gives others."""
+    """The stored scenes name equation = "standard" and sampler = "serial"; run trimmed, the
+    numbers are those of the simulator before the rule was named (main at 6c08e2c, same
+    trimmed scene without the [enskog] section); the revised default gives others."""
     sc = _stored_fig3_scene()
-    assert sc["enskog"] == {"equation": "standard"}
+    assert sc["enskog"] == {"equation": "standard", "sampler": "serial"}
     r = simulate(sc, progress=False)
     assert r.kinetic_equation == "standard"
     assert (r.collisions, r.exceedances) == (194600, 0)

@@ -53,7 +53,7 @@ def scene_for(phi: float, equation: str, index: int, dt: float | None = None,
     return vary(BASE, {
         "name": f"enskog_equilibrium_phi{phi:g}_{equation}" + (f"_dt{dt:g}" if dt else ""),
         "system": {"phi": phi}, "gas_force": {"sine": FORCE[phi]},
-        "enskog": {"equation": equation},
+        "enskog": {"equation": equation, "sampler": "serial"},  # the stored runs' sampler
         "budget": {"seed": 9400 + index, "duration": dur, "batches": int(round(dur / 5.0)),
                    **({"dt": dt} if dt else {})}})
 

@@ -52,8 +52,9 @@ BASE: dict[str, Any] = {
     "walls": {"T_bottom": 0.65, "T_top": 0.4},
     "field": {"g": 0.0},
     # the stored runs read chi0 at the midpoint: the standard Enskog equation (named since the
-    # revised one became the simulator's default; docs/DSMC.md, "Enskog slab")
-    "enskog": {"equation": "standard"},
+    # revised one became the simulator's default; docs/DSMC.md, "Enskog slab"), drawn by the
+    # serial sampler (one stream, one sweep; the chunked one is the default since)
+    "enskog": {"equation": "standard", "sampler": "serial"},
     "budget": {"dt": 0.02, "sample_every": 0.2, "checkpoint_every": 60.0},
 }
 COLUMNS = ("omega", "M", "phi_bulk", "Lambda", "Lambda_err", "status", "Lambda_first",

@@ -71,4 +71,6 @@ def scene(name: str, **kw: Any) -> dict[str, Any]:
                        "geometry": {"length": p["length"], "cells": p["cells"]},
                        "walls": {"T_top": p["T_top"]},
                        "budget": {k: p[k] for k in ("particles", "dt", "equilibration",
-                                                    "duration", "seed")}})
+                                                    "duration", "seed")},
+                       # the stored runs' sampler (one stream, one sweep)
+                       **({"enskog": {"sampler": "serial"}} if p["dense"] else {})})

@@ -22,6 +22,7 @@ from .. import checkpoint
 from ..kernels import load
 from ..outputs import RunFiles, progress_bar, write_result
 from ..scene import Scene, load_scene
+from ..threads import use_threads
 from . import enskog, equilibrium
 from .sections import OPTIONAL_DEFAULTS
 from .analysis import analyse
@@ -34,19 +35,29 @@ from .thermostat import remove_drift, reposition_intruders, update_thermostat
 
 
 def upgrade(fmt: int, scene: dict, st: dict[str, np.ndarray]) -> tuple[dict, dict]:
-    """A checkpoint of format checkpoint.FORMAT_SLAB_MIDPOINT as the current format: the
-    runs made before the kinetic equation was named read chi0 at the midpoint, so a dense
-    scene with intruders that names no [enskog] rule gets equation = "standard" (what it
-    ran), and the cells get the contact column (1/2). Other formats pass unchanged."""
-    if fmt != checkpoint.FORMAT_SLAB_MIDPOINT:
+    """A checkpoint of an earlier simulator as the current one.
+
+    Format checkpoint.FORMAT_SLAB_MIDPOINT: the runs made before the kinetic equation was
+    named read chi0 at the midpoint, so a dense scene with intruders that names no [enskog]
+    rule gets equation = "standard" (what it ran), and the cells get the contact column
+    (1/2). Any format: a dense scene that names no enskog.sampler and holds one random
+    stream (st["rng"] of shape (4,): made before the chunked sampler) gets sampler =
+    "serial", what it ran. Anything else passes unchanged."""
+    sp = spec_for(load_scene(scene))
+    one_stream = np.ndim(st.get("rng", np.zeros((2, 4)))) == 1
+    serial = sp.enskog and one_stream and "sampler" not in scene.get("enskog", {})
+    if fmt != checkpoint.FORMAT_SLAB_MIDPOINT and not serial:
         return scene, st
     scene = json.loads(json.dumps(scene))
-    sp = spec_for(load_scene(scene))
-    if "enskog" not in scene and sp.enskog and sp.intruders:
-        scene["enskog"] = {**OPTIONAL_DEFAULTS["enskog"], "equation": "standard"}
     st = dict(st)
-    cells = st["cells"]
-    st["cells"] = np.concatenate([cells, np.full((cells.shape[0], 1), 0.5)], axis=1)
+    if fmt == checkpoint.FORMAT_SLAB_MIDPOINT:
+        if "enskog" not in scene and sp.enskog and sp.intruders:
+            scene["enskog"] = {**OPTIONAL_DEFAULTS["enskog"], "equation": "standard"}
+        cells = st["cells"]
+        st["cells"] = np.concatenate([cells, np.full((cells.shape[0], 1), 0.5)], axis=1)
+    if serial:
+        scene["enskog"] = {**OPTIONAL_DEFAULTS["enskog"], **scene.get("enskog", {}),
+                           "sampler": "serial"}
     return scene, st
 
 
@@ -114,8 +125,9 @@ def reanalyse(sc: Scene, st: dict[str, np.ndarray], *,
 def run(sc: Scene, *, out: "str | Path | None" = None, resume: bool = False,
         progress: bool = True, max_blocks: int | None = None,
         threads: int | None = None) -> SlabResult:
-    """Run a single-point slab scene (arguments: granseg.dsmc.simulate; the slab kernel is
-    serial, so threads is accepted and unused)."""
+    """Run a single-point slab scene (arguments: granseg.dsmc.simulate; threads: those of
+    the chunked Enskog sampler, which gives the same numbers on any count; the other slab
+    kernels are serial)."""
     su = setup(sc)
     spec = spec_for(sc)
     kern = load(spec)
@@ -139,8 +151,9 @@ def run(sc: Scene, *, out: "str | Path | None" = None, resume: bool = False,
         while int(st["block"]) < total and (max_blocks is None or ran < max_blocks):
             blk = int(st["block"])
             before = st["tally"].copy()
-            step = kern.advance(su.steps_per_block, int(st["step"]), st["gas"], st["intr"],
-                                st["rng"], st["cells"], st["tally"], st["counts"], p, *work)
+            with use_threads(threads):
+                step = kern.advance(su.steps_per_block, int(st["step"]), st["gas"], st["intr"],
+                                    st["rng"], st["cells"], st["tally"], st["counts"], p, *work)
             st["step"] = np.int64(step)
             if not spec.walls and spec.thermostat:
                 remove_drift(st, su.d)

@@ -22,7 +22,10 @@ A scene with a [geometry] section of kind slab or periodic runs the slab wing (g
                 chemical potential (7.4)) or "standard" (chi0 at the midpoint of the centres);
                 contact0: a fixed fraction of sigma12 in [0, 1] at which chi0 is read instead
                 (experiments: 0.5 is the standard equation, any other value neither);
-                see granseg.dsmc.slab.enskog and kinetic_equation below.
+                see granseg.dsmc.slab.enskog and kinetic_equation below;
+                sampler: "chunked" (default: the cells in chunks, a random stream each, in
+                parallel) or "serial" (one stream, one sweep over the cells: every stored
+                Enskog run was made so), the same collision rule (enskog_sampler below).
     [gas_force] sine: F0 of a static force F(z) = F0 sin(2 pi z/L) along z on the gas only,
                 none on the intruders (periodic box: the equilibrium test of the contact
                 rule, granseg.dsmc.slab.equilibrium)
@@ -48,11 +51,15 @@ DEFAULTS: dict[str, dict[str, Any]] = {
 #: The optional sections: they exist only when a scene names them (a dense slab scene
 #: without [enskog] gets its defaults: kinetic_equation).
 OPTIONAL_DEFAULTS: dict[str, dict[str, Any]] = {
-    "enskog": {"equation": DEFAULT_ENSKOG, "contact0": None},
+    "enskog": {"equation": DEFAULT_ENSKOG, "contact0": None, "sampler": "chunked"},
     "gas_force": {"sine": 0.0},
 }
 
 KINDS = ("slab", "periodic")
+
+#: The samplers of the spatial Enskog collisions (enskog.sampler): the same rule, two orders
+#: of drawing (enskog_sampler).
+SAMPLERS = ("chunked", "serial")
 
 
 #: Upper limit of the number of cells (each holds a few numbers per tally; typo guard).
@@ -116,6 +123,8 @@ def validate_optional(spec: Mapping[str, Mapping[str, Any]], dense: bool) -> Non
            eq)
     _check(c0 is None or (_finite(c0) and 0.0 <= c0 <= 1.0), "enskog.contact0",
            "a number in [0, 1] (or omit it: the rule of enskog.equation)", c0)
+    sa = spec["enskog"]["sampler"]
+    _check(sa in SAMPLERS, "enskog.sampler", " or ".join(map(repr, SAMPLERS)), sa)
     if "geometry" not in spec or not dense:
         raise ValueError("enskog = {...} is invalid; allowed: only in a slab scene with "
                          "effects.dense = true and system.phi > 0 (spatial Enskog collisions)")
@@ -138,3 +147,12 @@ def kinetic_equation(spec: Mapping[str, Mapping[str, Any]]) -> str | None:
     if sec["contact0"] is None:
         return str(sec["equation"])
     return "standard" if sec["contact0"] == 0.5 else None
+
+
+def enskog_sampler(spec: Mapping[str, Mapping[str, Any]]) -> str:
+    """How a dense slab scene draws its Enskog candidates (SAMPLERS): the one place that maps
+    a scene to it. enskog.sampler, "chunked" by default (also without an [enskog] section):
+    the cells in chunks with a random stream each, run in parallel; "serial": one stream and
+    one sweep over all cells, the sampler of every stored Enskog slab run (their scenes say
+    so: docs/DSMC.md, "Enskog slab"). Both draw the same candidates in distribution."""
+    return str({**OPTIONAL_DEFAULTS["enskog"], **dict(spec.get("enskog", {}))}["sampler"])

@@ -13,7 +13,7 @@ import numpy as np
 
 from ...gas_transport import contact_distance, mass_ratio
 from ...reference_state import reference_state
-from ..rng import rng_state
+from ..rng import rng_state, streams
 from ..scene import Scene
 from ..units import GMAX_SIGMAS, T_TARGET, solid_angle_factor
 from . import enskog
@@ -137,6 +137,8 @@ def initial_state(scene: Scene, su: SlabSetup, spec: SlabSpec) -> dict[str, np.n
         # the thermostat's measuring window: energy loss, density samples, samples, time
         "win_loss": np.zeros(su.ncell), "win_n": np.zeros(su.ncell), "win": np.zeros(2),
     }
+    if spec.chunked:  # row 0: the walls' stream, row k + 1: chunk k's
+        st["rng"] = streams(b["seed"], 1 + enskog.chunk_count(scene, su.ncell, su.L))
     if spec.enskog:
         enskog.start(st, nc, scene)
     return st

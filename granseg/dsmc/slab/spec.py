@@ -12,7 +12,7 @@ from typing import Any, ClassVar
 
 from ..scene import Scene
 from .layout import template_names
-from .sections import gas_force as gas_force_amplitude
+from .sections import enskog_sampler, gas_force as gas_force_amplitude
 
 
 @dataclass(frozen=True)
@@ -31,6 +31,9 @@ class SlabSpec:
     enskog: bool = False
     #: a static force F0 sin(2 pi z/L) on the gas only ([gas_force] sine != 0)
     gas_force: bool = False
+    #: the Enskog collisions by chunks of cells with a stream each, in parallel (the chunked
+    #: sampler, sections.enskog_sampler); False: one stream, one sweep (the serial sampler)
+    chunked: bool = False
 
     @property
     def operators(self) -> list[str]:
@@ -49,6 +52,8 @@ class SlabSpec:
             ops.append("enskog_spatial_collisions")
         if self.gas_force:
             ops.append("gas_sine_force")
+        if self.chunked:
+            ops.append("chunked_cells")
         return ops
 
     @property
@@ -71,4 +76,5 @@ def spec_for(scene: Scene) -> SlabSpec:
         walls=scene.geometry == "slab",
         enskog=scene.dense,
         gas_force=gas_force_amplitude(scene.spec) != 0.0,
+        chunked=scene.dense and enskog_sampler(scene.spec) == "chunked",
     )
