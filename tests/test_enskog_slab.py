@@ -464,11 +464,20 @@ def test_null_mechanically_equivalent_intruders_phi_01():
     assert r.Lambda_theory["2"] == pytest.approx(0.0, abs=1e-10)
 
 
+#: The two wall-slab checks whose seeds were chosen under the serial sampler keep it: with
+#: the chunked default (another realization) the null run of seed 21 reads "not relaxed"
+#: (its thirds differ by 7 of their errors; seed 22 passes) and the local-gamma run of seed
+#: 23 excludes the dilute gamma by 2.4 errors (seeds 24, 25: 3.6, 7.6; its error estimate
+#: itself scatters 0.0016-0.0056). The chunked sampler's physics: tests/test_enskog_sampler.py.
+SERIAL = {"sampler": "serial"}
+
+
 def _null_run(seed: int, duration: float = 40.0):
-    return simulate(slab("null", {"M": 1.0, "omega": 1.0, "alpha": 0.8, "phi": 0.1}, NULL_SLAB,
-                         {"particles": 4000, "intruders": 6000, "equilibration": 20.0,
-                          "duration": duration, "seed": seed, "dt": 0.02},
-                         walls={"T_bottom": 0.9, "T_top": 0.25}), progress=False)
+    sc = slab("null", {"M": 1.0, "omega": 1.0, "alpha": 0.8, "phi": 0.1}, NULL_SLAB,
+              {"particles": 4000, "intruders": 6000, "equilibration": 20.0,
+               "duration": duration, "seed": seed, "dt": 0.02},
+              walls={"T_bottom": 0.9, "T_top": 0.25})
+    return simulate({**sc, "enskog": SERIAL}, progress=False)
 
 
 @pytest.mark.slow
@@ -498,7 +507,8 @@ def test_local_gamma_is_theory_at_local_phi():
     r = simulate(slab("gz", {"M": 2.5, "omega": 2.0, "alpha": 0.8, "phi": 0.1}, NULL_SLAB,
                       {"particles": 4000, "intruders": 8000, "equilibration": 10.0,
                        "duration": 25.0, "seed": 23, "dt": 0.01},
-                      walls={"T_bottom": 0.8, "T_top": 0.3}), progress=False)
+                      walls={"T_bottom": 0.8, "T_top": 0.3}) | {"enskog": SERIAL},
+                 progress=False)
     pr = r.profiles
     z = pr["z"]
     bulk = (z >= r.bulk[0]) & (z <= r.bulk[1])

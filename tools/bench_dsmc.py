@@ -19,6 +19,12 @@
 3. Hardware references: a STREAM-like copy (memory bandwidth) and a register-only loop
    on 1 and 2 threads -- what two cores of the machine can give.
 4. The JIT compile time of the kernel, cold (empty GRANSEG_CACHE) and cached.
+5. The Enskog slab (fig3 scene, phi = 0.1, omega = 2, M = 2.5) against the homogeneous
+   Enskog kernel at the same point: collisions per CPU-second of the serial and of the
+   chunked sampler (enskog.sampler) on one thread, candidates per collision, the chunked
+   one's wall-clock speed-up from 1 to 2 threads (median of --repeats interleaved pairs),
+   the cost of the per-block Python tabulation of chi, chi0, c*, and the load average
+   (--enskog-only: this part alone).
 """
 from __future__ import annotations
 
@@ -275,6 +281,105 @@ def slab_rate(n: int, seconds: float, raw: dict | None = None) -> float:
     return (coll() - c0) / (time.process_time() - t0)
 
 
+class EnskogSlabTimer:
+    """One Enskog slab state (the fig3 scene at n particles per species) with the given
+    sampler, kept across timings of kernel.advance on a given thread count."""
+
+    def __init__(self, n: int, sampler: str) -> None:
+        from granseg.campaigns.enskog_fig3 import scene_for as enskog_scene
+        from granseg.dsmc.slab import setup as sr
+        from granseg.dsmc.slab.spec import spec_for as slab_spec
+
+        raw = enskog_scene(2.0, 2.5, "long", 0)
+        raw["budget"].update(particles=n, intruders=n)
+        raw["enskog"] = {**raw.get("enskog", {}), "sampler": sampler}
+        self.scene = load_scene(raw)
+        self.su, spec = sr.setup(self.scene), slab_spec(self.scene)
+        self.st = sr.initial_state(self.scene, self.su, spec)
+        self.kern = load(spec)
+        self.work = sr.work_arrays(self.su, self.st)
+        self.step = 0
+        self.time(1, 0.0)  # compile, reach the majorants
+
+    def _advance(self, n: int) -> None:
+        st = self.st
+        self.step = self.kern.advance(n, self.step, st["gas"], st["intr"], st["rng"],
+                                      st["cells"], st["tally"], st["counts"],
+                                      self.su.params, *self.work)
+
+    def _counts(self) -> tuple[float, float]:
+        from granseg.dsmc.slab.layout import COUNTS as SC, TALLY
+
+        st = self.st
+        return (float(st["tally"][:, [TALLY.coll_gg, TALLY.coll_ig]].sum()),
+                float(st["counts"][SC.cand_gg] + st["counts"][SC.cand_ig]))
+
+    def time(self, threads: int, seconds: float) -> dict[str, float]:
+        """Advance in calls of 50 steps for >= seconds of CPU on `threads` threads:
+        collisions per CPU-second and per wall-second, candidates per collision."""
+        with use_threads(threads):
+            self._advance(50)
+            (c0, k0), t0, w0 = self._counts(), time.process_time(), time.perf_counter()
+            while True:
+                self._advance(50)
+                if time.process_time() - t0 >= seconds:
+                    break
+            cpu, wall = time.process_time() - t0, time.perf_counter() - w0
+        c1, k1 = self._counts()
+        return {"cpu": (c1 - c0) / cpu, "wall": (c1 - c0) / wall,
+                "cand": (k1 - k0) / (c1 - c0)}
+
+    def tabulation_share(self) -> float:
+        """CPU time of one block's Python tabulation (enskog.update) over that of the
+        block's kernel steps."""
+        from granseg.dsmc.slab import enskog
+        from granseg.dsmc.slab.layout import PARAMS
+
+        su = self.su
+        counts = np.full(su.ncell, self.st["gas"].shape[0] / su.ncell)
+        t0 = time.process_time()
+        for _ in range(5):
+            enskog.update(self.st, counts, su.vcell, su.steps_per_block * su.params[PARAMS.dt],
+                          self.scene)
+        tab = (time.process_time() - t0) / 5
+        with use_threads(1):
+            t0 = time.process_time()
+            self._advance(su.steps_per_block)
+            blk = time.process_time() - t0
+        return tab / blk
+
+
+def enskog_table(n: int, seconds: float, repeats: int) -> None:
+    """Part 5 (see the module docstring)."""
+    dense = {"system": {"d": 3, "M": 2.5, "omega": 2.0, "phi": 0.1, "alpha": 0.8},
+             "budget": {"particles": n, "intruders": n}}
+    print(f"# Enskog slab (fig3 scene, 120 cells, {n} + {n} particles) vs homogeneous "
+          f"Enskog kernel; load average before: {os.getloadavg()[0]:.2f}")
+    hd = kernel_rate(dense, seconds)
+    timers = {s: EnskogSlabTimer(n, s) for s in ("serial", "chunked")}
+    one = {s: t.time(1, seconds) for s, t in timers.items()}
+    print(f"{'homogeneous kernel, Enskog, phi = 0.1, omega = 2, M = 2.5':55s} {hd:14.3g}")
+    for s, r in one.items():
+        print(f"{'Enskog slab, ' + s + ' sampler, 1 thread':55s} {r['cpu']:14.3g} "
+              f"{r['cand']:8.1f} cand/coll {r['cpu'] / hd:7.2f} (Enskog slab / homogeneous)")
+    ch = timers["chunked"]
+    nch = ch.st["rng"].shape[0] - 1
+    ups = []
+    for _ in range(repeats):
+        a, b = ch.time(1, seconds), ch.time(2, seconds)
+        ups.append(b["wall"] / a["wall"])
+        print(f"  chunked ({nch} chunks): 1 thread {a['wall']:.3g}/s wall, 2 threads "
+              f"{b['wall']:.3g}/s wall ({b['cpu']:.3g} per CPU-s): {ups[-1]:.2f}x", flush=True)
+    print(f"chunked sampler 1 -> 2 threads (wall): median {np.median(ups):.2f}x "
+          f"[{min(ups):.2f}, {max(ups):.2f}] of {repeats}; load average after: "
+          f"{os.getloadavg()[0]:.2f}")
+    print(f"Python tabulation of chi, chi0, c* per block: {ch.tabulation_share():.1%} of the "
+          "block's kernel CPU time")
+    print(f"# targets: Enskog slab / homogeneous >= 0.7: {one['chunked']['cpu'] / hd:.2f} "
+          f"({'met' if one['chunked']['cpu'] / hd >= 0.7 else 'NOT met'}); 1 -> 2 threads "
+          f">= 1.7x: {np.median(ups):.2f}x ({'met' if np.median(ups) >= 1.7 else 'NOT met'})")
+
+
 def baseline_rate(scene: dict, seconds: float) -> float:
     dsmc_baseline_numpy.run(scene, 20)
     steps, coll, el = 50, 0, 0.0
@@ -318,9 +423,14 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=5,
                     help="interleaved repeats of each scaling measurement (median reported)")
     ap.add_argument("--no-compile", action="store_true")
+    ap.add_argument("--enskog-only", action="store_true",
+                    help="only the Enskog slab table (part 5)")
     ap.add_argument("--scaling-only", action="store_true",
                     help="only the scaling table, its phases and the hardware references")
     args = ap.parse_args(argv)
+    if args.enskog_only:
+        enskog_table(args.particles, args.seconds, args.repeats)
+        return 0
     try:
         load_avg = os.getloadavg()[0]
     except OSError:
@@ -343,14 +453,7 @@ def main(argv=None) -> int:
         print(f"{'homogeneous kernel, dilute, omega = 1.6, M = omega^3':55s} {h:14.3g}")
         print(f"{'slab kernel, same point (dt = 0.025/nu, 250 cells)':55s} {sl:14.3g} "
               f"{'':13s} {sl / h:7.2f} (slab / homogeneous)")
-        from granseg.campaigns.enskog_fig3 import scene_for as enskog_scene
-        dense = {"system": {"d": 3, "M": 2.5, "omega": 2.0, "phi": 0.1, "alpha": 0.8},
-                 "budget": {"particles": args.particles, "intruders": args.particles}}
-        hd = kernel_rate(dense, args.seconds)
-        es = slab_rate(args.particles, args.seconds, enskog_scene(2.0, 2.5, "long", 0))
-        print(f"{'homogeneous kernel, Enskog, phi = 0.1, omega = 2, M = 2.5':55s} {hd:14.3g}")
-        print(f"{'Enskog slab kernel, same point (fig3 scene, 120 cells)':55s} {es:14.3g} "
-              f"{'':13s} {es / hd:7.2f} (Enskog slab / homogeneous)")
+        enskog_table(args.particles, args.seconds, args.repeats)
     sizes = [int(x) for x in args.sizes.split(",")]
     head = scaling(sizes, args.seconds, args.repeats)
     hardware_references(args.seconds)

@@ -123,14 +123,15 @@ def chunk_count(scene: Any, ncell: int, L: float) -> int:
     """How many chunks of cells the chunked sampler cuts the slab into: each at least
     2 reach + 1 cells wide (reach: the cells a partner or a contact point can lie away,
     sigma12 and sigma in cells, the contact fraction being <= 1), so that the chunks of one
-    colour never touch the same rows or planes; even in the periodic box (chunks 0 and C - 1
-    are neighbours there). A function of the scene only: the numbers do not depend on the
-    thread count."""
+    colour never touch the same rows or planes; an even number (needed in the periodic box,
+    where chunks 0 and C - 1 are neighbours, and the two colours then hold as many chunks:
+    no idle thread on an even thread count). A function of the scene only: the numbers do
+    not depend on the thread count."""
     sy = scene.system()
     sig = reduced_diameter(int(sy["d"]), float(sy["phi"]))
     reach = int(max(sig, contact_distance(float(sy["omega"])) * sig) * ncell / L) + 1
     nch = max(1, ncell // (2 * reach + 1))
-    if scene.geometry == "periodic" and nch % 2:
+    if nch % 2:
         nch = max(1, nch - 1)
     return nch
 
