@@ -24,7 +24,7 @@
    chunked sampler (enskog.sampler) on one thread, candidates per collision, the chunked
    one's wall-clock speed-up from 1 to 2 threads (median of --repeats interleaved pairs),
    the cost of the per-block Python tabulation of chi, chi0, c*, and the load average
-   (--enskog-only: this part alone).
+   (--enskog-only: this part and the hardware references).
 """
 from __future__ import annotations
 
@@ -430,6 +430,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if args.enskog_only:
         enskog_table(args.particles, args.seconds, args.repeats)
+        hardware_references(args.seconds)  # were two cores there to be had?
         return 0
     try:
         load_avg = os.getloadavg()[0]
