@@ -7,6 +7,8 @@ from typing import ClassVar
 
 import numpy as np
 
+from ...parameters import DEFAULT_ORDER
+from ..compare import versus
 from ..results import RunResult, value_and_error
 
 
@@ -84,8 +86,10 @@ class SlabResult(RunResult):
     profiles: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
 
     def headline(self) -> str:
-        """Lambda ± error with its status (and the error's flag), gamma, the bulk's phi, and
-        the Lambda of the simulated equation's theory at the compared Sonine orders."""
+        """Lambda ± error with its status (and the error's flag) beside the simulated
+        equation's theory at the default Sonine order and the distance in sigma, gamma beside
+        (n4.1), the bulk's phi, and that theory's Lambda at the compared Sonine orders (the
+        equilibrium test: d ln n0/d ln n beside both equations' predictions)."""
         f = value_and_error
         if self.equilibrium_slope_theory:
             th = ", ".join(f"{k} {v:.4g}" for k, v in self.equilibrium_slope_theory.items())
@@ -96,8 +100,11 @@ class SlabResult(RunResult):
                     f"   theory {th}")
         status = self.Lambda_status + (f"; {self.Lambda_error_flag}" if self.Lambda_error_flag
                                        else "")
+        lam = versus(self.Lambda, self.Lambda_err,
+                     self.Lambda_theory.get(str(DEFAULT_ORDER), math.nan), f"[{DEFAULT_ORDER}]")
+        gam = versus(self.gamma, self.gamma_err, self.gamma_theory, "(n4.1)")
         theory = ", ".join(f"[{k}] {v:.4g}" for k, v in self.Lambda_theory.items()) or "-"
         eq = self.kinetic_equation or "neither equation: fixed contact0"
-        return (f"{self.name}: Lambda = {f(self.Lambda, self.Lambda_err)} ({status})   "
-                f"gamma = {f(self.gamma, self.gamma_err)}   phi_bulk = {self.phi_bulk:.4g}   "
+        return (f"{self.name}: Lambda = {f(self.Lambda, self.Lambda_err)}{lam} ({status})   "
+                f"gamma = {f(self.gamma, self.gamma_err)}{gam}   phi_bulk = {self.phi_bulk:.4g}   "
                 f"theory ({eq}) Lambda {theory}")
