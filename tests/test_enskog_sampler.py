@@ -42,7 +42,8 @@ def box(length=40.0, cells=160, sampler=None, **budget):
 def test_scene_names_its_sampler_and_the_chunks_are_wide_enough():
     assert enskog_sampler(load_scene(box()).spec) == "chunked"  # the default, unnamed
     assert enskog_sampler(load_scene(box(sampler="serial")).spec) == "serial"
-    assert spec_for(load_scene(box())).chunked and not spec_for(load_scene(box(sampler="serial"))).chunked
+    assert spec_for(load_scene(box())).chunked
+    assert not spec_for(load_scene(box(sampler="serial"))).chunked
     with pytest.raises(ValueError, match=r"enskog\.sampler"):
         load_scene(box(sampler="direct"))
     sc = load_scene(box())

@@ -50,7 +50,8 @@ def theory(phi: float, equation: str) -> float:
 def scene_for(equation: str, index: int) -> dict[str, Any]:
     start = round(0.5 * sum(theory(PHI, e) for e in KINETIC_EQUATIONS), 4)
     return vary(BASE, {"name": f"enskog_elastic_tracer_{equation}",
-                       "enskog": {"equation": equation},
+                       # the stored runs' sampler: one stream, one sweep
+                       "enskog": {"equation": equation, "sampler": "serial"},
                        "geometry": {"intruder_start_lambda": start},
                        "budget": {"seed": 9500 + index}})
 
