@@ -6,14 +6,15 @@ import math
 
 import numpy as np
 
-from ... import thermal_diffusion_factor
+from ... import coefficients, thermal_diffusion_factor
 from ...gas_transport import contact_distance, mass_ratio
 from ...parameters import COMPARE_ORDERS, DEFAULT_ENSKOG, KINETIC_EQUATIONS
 from ...reference_state import reference_state
 from ..scene import Scene
 from ..statistics import correlated_mean_error
 from ..units import reduced_diameter
-from . import enskog, equilibrium
+from . import enskog, equilibrium, flux
+from .heating import heated, rising
 from .layout import COUNTS, TALLY
 from .profiles import batch_error, blocked_error, cell_profiles, fit, pseudo_values
 from .result import SlabResult
@@ -137,11 +138,46 @@ def analyse(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> Sla
 
         res.gamma = gam(pooled)
         res.gamma_err = blocked_error(gam, P, Tl, An, su)
-    if spec.intruders and spec.walls:
+    if spec.intruders and "flux" in sc.spec:
+        res.Lambda_tau_mode = intruder_mode_time(pooled, sy, su, periodic=True)
+        res.Lambda_status = "not measured from the profile: the intruders restart ([flux])"
+        flux.measure(res, st, pooled, su, sc)
+        _theory(res, su, sy)
+    elif spec.intruders and (spec.walls or heated(sc.spec)):
         _fit_lambda(res, pooled, (P, Tl, An), bulk, zc, sc, su)
+        if not spec.walls:
+            half = rising(zc, su.L)
+            for name, cells in (("Lambda_rising", half), ("Lambda_falling", ~half)):
+                x, y = np.log(pooled["T"][cells]), np.log(pooled["n0"][cells]
+                                                          / pooled["n"][cells])
+                setattr(res, name, float(-fit(x, y, 1)[1]))
     if spec.intruders and spec.gas_force and su.phi > 0:
         equilibrium.measure(res, pooled, (P, Tl, An), su, sy)
     return res
+
+
+def spec_walls(sc: Scene) -> bool:
+    """Whether the scene has walls (else z is periodic)."""
+    return sc.geometry == "slab"
+
+
+def _theory(res: SlabResult, su: SlabSetup, sy) -> None:
+    """The flux observable's theory at COMPARE_ORDERS (simulated equation, g* = 0):
+    D0*, K = D0* Lambda and Lambda."""
+    if res.kinetic_equation not in KINETIC_EQUATIONS:
+        return
+    for order in COMPARE_ORDERS:
+        try:
+            c = coefficients(d=su.d, M=sy["M"], omega=sy["omega"], phi=res.phi_bulk,
+                             alpha=sy["alpha"], alpha0=sy["alpha0"], order=order,
+                             enskog=res.kinetic_equation)
+            lam = float(thermal_diffusion_factor(
+                d=su.d, M=sy["M"], omega=sy["omega"], phi=res.phi_bulk, alpha=sy["alpha"],
+                alpha0=sy["alpha0"], gstar=0.0, order=order, enskog=res.kinetic_equation))
+        except ValueError:
+            continue
+        res.flux_theory[str(order)] = {"D0": float(c.D0_star), "K": float(c.D0_star) * lam,
+                                       "Lambda": lam}
 
 
 def simulated_equation(sc: Scene, spec: SlabSpec) -> str:
@@ -187,7 +223,7 @@ def _fit_lambda(res: SlabResult, pooled, batches, bulk, zc, sc: Scene, su: SlabS
     lam, curv = lin(pooled)
     res.Lambda, res.curvature = float(lam), float(curv)
     P, Tl, An = batches
-    res.Lambda_tau_mode = intruder_mode_time(pooled, sy, su)
+    res.Lambda_tau_mode = intruder_mode_time(pooled, sy, su, periodic=not spec_walls(sc))
     tb = float(An[:, 1].mean())  # batch length (1/nu)
     floor = res.Lambda_tau_mode / tb if np.isfinite(res.Lambda_tau_mode) else 0.0
     pv = pseudo_values(lin, *batches, su)  # columns: Lambda, curvature

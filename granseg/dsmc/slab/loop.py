@@ -22,7 +22,7 @@ from .. import checkpoint
 from ..kernels import load
 from ..outputs import RunFiles, progress_bar, write_result
 from ..scene import Scene, load_scene
-from . import enskog, equilibrium
+from . import enskog, equilibrium, flux
 from .sections import OPTIONAL_DEFAULTS
 from .analysis import analyse
 from .layout import PARAMS, PROFILE, TALLY
@@ -164,6 +164,8 @@ def run(sc: Scene, *, out: "str | Path | None" = None, resume: bool = False,
                 st["acc_prof"][k] += prof
                 st["acc_tally"][k] += inc
                 st["acc_n"][k] += (1.0, se)
+            if "flux" in sc.spec:  # the intruder-flux windows and resets (slab.flux)
+                flux.record(sc, su, st, blk, prof)
             st["block"] = np.int64(blk + 1)
             ran += 1
             if bar is not None:

@@ -79,6 +79,24 @@ class SlabResult(RunResult):
     equilibrium_slope_theory: dict[str, float] = field(default_factory=dict)
     equilibrium_slope_local: dict[str, float] = field(default_factory=dict)
     equilibrium_minus_X: dict[str, float] = field(default_factory=dict)
+    # the intruder-flux observable ([flux], slab.flux): Lambda = K/D0*, D0*, K = (D0* + D*) r
+    # + D^T* with r = d ln n/d ln T of the box (flux_r), one standard error each; the window
+    # factor <exp(-t/tau_mode)> that D0* and K were divided by; blocks and flag of Lambda's
+    # error; the theory of the simulated equation at COMPARE_ORDERS ({order: {D0, K}})
+    flux_Lambda: float = math.nan
+    flux_Lambda_err: float = math.nan
+    flux_D0: float = math.nan
+    flux_D0_err: float = math.nan
+    flux_K: float = math.nan
+    flux_K_err: float = math.nan
+    flux_r: float = math.nan
+    flux_window_factor: float = math.nan
+    flux_blocks: float = math.nan
+    flux_error_flag: str = ""
+    flux_theory: dict[str, dict[str, float]] = field(default_factory=dict)
+    #: heated periodic box: Lambda read on the rising and on the falling half of T(z) alone
+    Lambda_rising: float = math.nan
+    Lambda_falling: float = math.nan
     nu_coll_gas: float = math.nan  # collisions per particle, units of the local nu
     nu_coll_intruder: float = math.nan
     profiles: dict[str, np.ndarray] = field(default_factory=dict, repr=False)

@@ -26,6 +26,13 @@ A scene with a [geometry] section of kind slab or periodic runs the slab wing (g
     [gas_force] sine: F0 of a static force F(z) = F0 sin(2 pi z/L) along z on the gas only,
                 none on the intruders (periodic box: the equilibrium test of the contact
                 rule, granseg.dsmc.slab.equilibrium)
+    [heating]   profile = "sine", amplitude a in [0, 0.8]: the periodic box's thermostat
+                strength xi^2 (1 + a sin(2 pi z/L)) (granseg.dsmc.slab.heating): a steady
+                gradient without walls; Lambda from ln(n0/n) against ln T over the box
+    [flux]      reset_every, skip (1/nu), tilt: the intruder-flux observable of the heated
+                periodic box (granseg.dsmc.slab.flux): in production the intruders restart
+                every reset_every, alternately at x0 = n0/n uniform and x0 ~ T^(-tilt); their
+                mean velocity after skip gives D0*, D0* + D* - D^T* and Lambda
 
 Spatial Enskog collisions themselves are asked for by effects.dense with system.phi > 0 in
 a slab scene; the section only tunes them. [enskog] and [gas_force] exist only in a scene
@@ -50,6 +57,8 @@ DEFAULTS: dict[str, dict[str, Any]] = {
 OPTIONAL_DEFAULTS: dict[str, dict[str, Any]] = {
     "enskog": {"equation": DEFAULT_ENSKOG, "contact0": None},
     "gas_force": {"sine": 0.0},
+    "heating": {"profile": "sine", "amplitude": 0.0},
+    "flux": {"reset_every": 10.0, "skip": 2.0, "tilt": 1.0},
 }
 
 KINDS = ("slab", "periodic")
@@ -109,6 +118,7 @@ def validate_optional(spec: Mapping[str, Mapping[str, Any]], dense: bool) -> Non
         _check(spec.get("geometry", {}).get("kind") == "periodic", "gas_force.sine",
                "only in a scene with geometry.kind = 'periodic' (F0 sin(2 pi z/L) is periodic "
                "in z)", F0)
+    _validate_heating(spec)
     if "enskog" not in spec:
         return
     eq, c0 = spec["enskog"]["equation"], spec["enskog"]["contact0"]
@@ -119,6 +129,32 @@ def validate_optional(spec: Mapping[str, Mapping[str, Any]], dense: bool) -> Non
     if "geometry" not in spec or not dense:
         raise ValueError("enskog = {...} is invalid; allowed: only in a slab scene with "
                          "effects.dense = true and system.phi > 0 (spatial Enskog collisions)")
+
+
+def _validate_heating(spec: Mapping[str, Mapping[str, Any]]) -> None:
+    """Range checks of [heating] and [flux] (ValueError naming the key)."""
+    from .heating import MAX_AMPLITUDE, PROFILES
+    periodic = spec.get("geometry", {}).get("kind") == "periodic"
+    if "heating" in spec:
+        h = spec["heating"]
+        _check(h["profile"] in PROFILES, "heating.profile", " or ".join(map(repr, PROFILES)),
+               h["profile"])
+        _check(_finite(h["amplitude"]) and 0.0 <= h["amplitude"] <= MAX_AMPLITUDE,
+               "heating.amplitude", f"a finite number in [0, {MAX_AMPLITUDE}]", h["amplitude"])
+        _check(periodic and spec["effects"]["thermostat"] and spec["system"]["alpha"] < 1.0,
+               "heating.amplitude", "only in a periodic scene (geometry.kind = 'periodic') "
+               "with effects.thermostat = true and system.alpha < 1", h["amplitude"])
+    if "flux" in spec:
+        f = spec["flux"]
+        for k in ("reset_every", "skip"):
+            _check(_finite(f[k]) and f[k] >= 0, f"flux.{k}", "a finite number >= 0 (1/nu)",
+                   f[k])
+        _check(f["skip"] < f["reset_every"], "flux.skip", "< flux.reset_every", f["skip"])
+        _check(_finite(f["tilt"]) and 0 < abs(f["tilt"]) <= 10, "flux.tilt",
+               "a finite nonzero number in [-10, 10]", f["tilt"])
+        _check("heating" in spec and float(spec["heating"]["amplitude"]) > 0, "flux",
+               "only with [heating] amplitude > 0 (the imposed gradient the flux responds to)",
+               "given")
 
 
 def gas_force(spec: Mapping[str, Mapping[str, Any]]) -> float:

@@ -16,7 +16,8 @@ from ...reference_state import reference_state
 from ..rng import rng_state
 from ..scene import Scene
 from ..units import GMAX_SIGMAS, T_TARGET, solid_angle_factor
-from . import enskog
+from . import enskog, flux
+from .heating import heating_factor
 from .layout import CELL, COUNTS, PARAMS, PROFILE, TALLY
 from .sections import gas_force
 from .spec import SlabSpec
@@ -123,7 +124,8 @@ def initial_state(scene: Scene, su: SlabSetup, spec: SlabSpec) -> dict[str, np.n
     cells[:, CELL.gmax] = GMAX_SIGMAS * np.sqrt(2.0 * Tc)
     cells[:, CELL.gmax0] = GMAX_SIGMAS * np.sqrt(Tc * (1.0 + su.gamma_ref / su.M))
     if spec.thermostat:  # start from (n5) at the initial profile; see _update_thermostat
-        cells[:, CELL.xi2] = _xi2_n5(su, nc, Tc)
+        cells[:, CELL.xi2] = _xi2_n5(su, nc, Tc) * heating_factor(
+            scene.spec, (np.arange(su.ncell) + 0.5) * su.dz, su.L)
     nb = b["batches"]
     st = {
         "gas": gas, "intr": intr, "rng": rng_state(b["seed"]), "cells": cells,
@@ -139,6 +141,8 @@ def initial_state(scene: Scene, su: SlabSetup, spec: SlabSpec) -> dict[str, np.n
     }
     if spec.enskog:
         enskog.start(st, nc, scene)
+    if "flux" in scene.spec:
+        st.update(flux.start(nb, su.ncell))
     return st
 
 
