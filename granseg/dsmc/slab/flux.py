@@ -130,7 +130,8 @@ def measure(res: Any, st: dict[str, np.ndarray], pooled: dict[str, np.ndarray],
     loo = np.array([_estimates(_slopes((tot - acc[i]) / (k - 1), n, T, su), tilt, c)
                     for i in range(k)])
     pv = k * full - (k - 1) * loo
-    tb = float(st["acc_n"][used, 1].mean())
+    an = st["acc_n"]
+    tb = float(an[an[:, 0] > 0, 1].mean())  # batch length (1/nu)
     floor = 2.0 * f["reset_every"] / tb
     errs = [correlated_mean_error(pv[:, j], floor) for j in range(3)]
     res.flux_Lambda, res.flux_D0, res.flux_K = (float(x) for x in full)

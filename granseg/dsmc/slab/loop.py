@@ -85,9 +85,9 @@ def load_or_extend(path, scene: dict, su: SlabSetup) -> dict[str, np.ndarray]:
             f"budget.batches = {nb} cannot extend the checkpoint's {nb0} batches of "
             f"{n_prod0} blocks; allowed: a run extended keeps the batch length "
             f"(budget.duration = {old['budget']['duration']:g} * batches / {nb0})")
-    for k in ("acc_prof", "acc_tally", "acc_n"):
-        a = st[k]
-        st[k] = np.concatenate([a, np.zeros((nb - nb0,) + a.shape[1:])])
+    for k in ("acc_prof", "acc_tally", "acc_n", "acc_flux", "acc_flux_n"):
+        if k in st:  # the flux's only with [flux]
+            st[k] = np.concatenate([st[k], np.zeros((nb - nb0,) + st[k].shape[1:])])
     return st
 
 
