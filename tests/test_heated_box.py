@@ -100,3 +100,19 @@ def test_heated_box_agrees_with_the_walled_slab_dilute():
     fl = simulate(load_scene(heated_scene(duration=480.0, flux=FLUX, **kw)), progress=False)
     assert abs(fl.flux_Lambda - lam_w) < 3.5 * math.hypot(fl.flux_Lambda_err, err_w)
     assert fl.flux_Lambda_err < 0.05
+
+
+def test_flux_run_resumes_bit_identically(tmp_path):
+    """A [flux] run stopped mid-production and resumed from its checkpoint gives the same
+    flux accumulators as one uninterrupted run (the restarts draw from seeded streams)."""
+    raw = heated_scene(M=1.0, omega=1.0, alpha=0.7, alpha0=0.7, duration=32.0, seed=9,
+                       flux={**FLUX, "reset_every": 4.0})
+    raw["budget"].update(particles=1200, intruders=600, equilibration=8.0, batches=4)
+    raw["geometry"]["cells"] = 40
+    sc = load_scene(raw)
+    whole = simulate(sc, progress=False)
+    simulate(sc, out=tmp_path, progress=False, max_blocks=100)
+    resumed = simulate(sc, out=tmp_path, resume=True, progress=False)
+    assert resumed.complete and math.isfinite(whole.flux_D0)
+    assert resumed.flux_D0 == whole.flux_D0 and resumed.flux_K == whole.flux_K
+    assert "flux Lambda" in resumed.headline()

@@ -112,6 +112,15 @@ class SlabResult(RunResult):
                     f"{f(self.equilibrium_slope, self.equilibrium_slope_err)}{flag}   "
                     f"phi_bulk = {self.phi_bulk:.4g}   simulated: {self.kinetic_equation or '-'}"
                     f"   theory {th}")
+        if self.flux_theory or math.isfinite(self.flux_Lambda):
+            th = self.flux_theory.get("6", {})
+            flag = f" ({self.flux_error_flag})" if self.flux_error_flag else ""
+            return (f"{self.name}: flux Lambda = {f(self.flux_Lambda, self.flux_Lambda_err)}"
+                    f"{flag}   D0* = {f(self.flux_D0, self.flux_D0_err)}   K = "
+                    f"{f(self.flux_K, self.flux_K_err)}   phi_bulk = {self.phi_bulk:.4g}   "
+                    f"theory ({self.kinetic_equation or '-'}, [6]) Lambda "
+                    f"{th.get('Lambda', math.nan):.4g}, D0* {th.get('D0', math.nan):.4g}, "
+                    f"K {th.get('K', math.nan):.4g}")
         status = self.Lambda_status + (f"; {self.Lambda_error_flag}" if self.Lambda_error_flag
                                        else "")
         theory = ", ".join(f"[{k}] {v:.4g}" for k, v in self.Lambda_theory.items()) or "-"
