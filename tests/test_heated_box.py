@@ -116,3 +116,16 @@ def test_flux_run_resumes_bit_identically(tmp_path):
     assert resumed.complete and math.isfinite(whole.flux_D0)
     assert resumed.flux_D0 == whole.flux_D0 and resumed.flux_K == whole.flux_K
     assert "flux Lambda" in resumed.headline()
+
+
+def test_gradient_measures_of_a_pure_sine():
+    """ln T = A sin(2 pi z/L + p): peak to peak 2A, max |d ln T/dz| = 2 pi A/L (exact)."""
+    import numpy as np
+
+    from granseg.dsmc.slab.heating import gradient_measures
+    n, dz, A = 64, 0.7, 0.25
+    z = (np.arange(n) + 0.5) * dz
+    lnT = A * np.sin(2 * np.pi * z / (n * dz) + 0.4) - 0.3
+    dlnT, grad = gradient_measures(lnT, np.full(n, 2.0), dz)
+    assert math.isclose(dlnT, 2 * A, rel_tol=1e-12)
+    assert math.isclose(grad, 2.0 * 2 * np.pi * A / (n * dz), rel_tol=1e-3)

@@ -14,7 +14,7 @@ from ..scene import Scene
 from ..statistics import correlated_mean_error
 from ..units import reduced_diameter
 from . import enskog, equilibrium, flux
-from .heating import heated, rising
+from .heating import gradient_measures, heated, rising
 from .layout import COUNTS, TALLY
 from .profiles import batch_error, blocked_error, cell_profiles, fit, pseudo_values
 from .result import SlabResult
@@ -94,6 +94,8 @@ def analyse(sc: Scene, su: SlabSetup, spec: SlabSpec, st, complete: bool) -> Sla
     if bulk.sum() < 4:
         res.Lambda_status = "not measured: the bulk is empty (slab too short for the margins)"
         return res
+    if not spec.walls and heated(sc.spec):
+        res.dlnT, res.lambda_grad_max = gradient_measures(np.log(pooled["T"]), lam, su.dz)
     # ---- heat flux: walls, planes in the bulk, cell snapshots in the bulk
     if spec.walls:
         q = pooled["q_planes"]

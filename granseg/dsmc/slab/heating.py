@@ -35,3 +35,15 @@ def rising(z: np.ndarray, L: float) -> np.ndarray:
     rest is the falling half. Lambda is also read on each half alone (a lag of the intruder
     profile behind the gas would make the two differ)."""
     return np.cos(2.0 * np.pi * np.asarray(z, float) / L) > 0.0
+
+
+def gradient_measures(lnT: np.ndarray, lam: np.ndarray, dz: float) -> tuple[float, float]:
+    """(Delta ln T, max lambda |d ln T/dz|) of the box from the fundamental Fourier mode of
+    the measured ln T (the cell-to-cell noise of a difference quotient would dominate the
+    maximum); lam: the local mean free path per cell."""
+    n = lnT.size
+    c = np.fft.rfft(lnT - lnT.mean())[1] * 2.0 / n
+    k = 2.0 * np.pi / (n * dz)
+    z = (np.arange(n) + 0.5) * dz
+    grad = np.real(1j * k * c * np.exp(1j * k * z))
+    return float(2.0 * abs(c)), float(np.max(lam * np.abs(grad)))

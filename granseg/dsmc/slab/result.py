@@ -52,7 +52,7 @@ class SlabResult(RunResult):
     gamma_theory: float = math.nan
     gstar: float = math.nan
     gstar_err: float = math.nan
-    dlnT: float = math.nan  # ln T(bottom of bulk) - ln T(top of bulk)
+    dlnT: float = math.nan  # ln T(bottom of bulk) - ln T(top of bulk); periodic: peak to peak
     lambda_grad_max: float = math.nan  # max over the bulk of lambda |d ln T/dz|
     bulk: tuple[float, float] = (math.nan, math.nan)  # z range in lambda_ref
     q_wall_bottom: float = math.nan
