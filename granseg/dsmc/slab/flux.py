@@ -27,15 +27,14 @@ reset pairs, ideally), correlated-series error with two reset intervals as floor
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from ..statistics import correlated_mean_error
 from .layout import PROFILE
-
-if TYPE_CHECKING:  # setup imports this module for start()
-    from .setup import SlabSetup
+from .setup import SlabSetup
+from .thermostat import reposition_intruders
 
 #: accumulated columns per cell: gas count, intruder count, intruder sum of v_z
 COLUMNS = 3
@@ -57,8 +56,8 @@ def _blocks(sc, su: SlabSetup) -> tuple[int, int]:
 def record(sc, su: SlabSetup, st: dict[str, np.ndarray], blk: int, prof: np.ndarray) -> None:
     """After block blk (sampled into prof): accumulate the window's flux sample (production,
     past the skip) and restart the intruders when the next block opens a window."""
-    from .thermostat import reposition_intruders  # it imports setup, which imports us
-
+    if "acc_flux" not in st:  # created at the run's first block (setup stays flux-free)
+        st.update(start(sc["budget"]["batches"], su.ncell))
     R, skip = _blocks(sc, su)
     if blk >= su.n_equil:
         ph = blk - su.n_equil
@@ -115,6 +114,8 @@ def window_factor(tau: float, skip: float, reset_every: float) -> float:
 def measure(res: Any, st: dict[str, np.ndarray], pooled: dict[str, np.ndarray],
             su: SlabSetup, sc) -> None:
     """Fill res.flux_* from the windows' accumulators (batches that hold both kinds)."""
+    if "acc_flux" not in st:
+        return
     acc, cnt = st["acc_flux"], st["acc_flux_n"]
     used = np.all(cnt > 0, axis=1)
     if used.sum() < 2:

@@ -16,7 +16,7 @@ from ...reference_state import reference_state
 from ..rng import rng_state, streams
 from ..scene import Scene
 from ..units import GMAX_SIGMAS, T_TARGET, solid_angle_factor
-from . import enskog, flux
+from . import enskog
 from .heating import heating_factor
 from .layout import CELL, COUNTS, PARAMS, PROFILE, TALLY
 from .sections import gas_force
@@ -143,8 +143,6 @@ def initial_state(scene: Scene, su: SlabSetup, spec: SlabSpec) -> dict[str, np.n
         st["rng"] = streams(b["seed"], 1 + enskog.chunk_count(scene, su.ncell, su.L))
     if spec.enskog:
         enskog.start(st, nc, scene)
-    if "flux" in scene.spec:
-        st.update(flux.start(nb, su.ncell))
     return st
 
 
