@@ -23,7 +23,7 @@ from ..kernels import load
 from ..outputs import RunFiles, progress_bar, write_result
 from ..scene import Scene, load_scene
 from ..threads import use_threads
-from . import enskog, equilibrium
+from . import enskog, equilibrium, flux
 from .sections import OPTIONAL_DEFAULTS
 from .analysis import analyse
 from .layout import PARAMS, PROFILE, TALLY
@@ -96,9 +96,9 @@ def load_or_extend(path, scene: dict, su: SlabSetup) -> dict[str, np.ndarray]:
             f"budget.batches = {nb} cannot extend the checkpoint's {nb0} batches of "
             f"{n_prod0} blocks; allowed: a run extended keeps the batch length "
             f"(budget.duration = {old['budget']['duration']:g} * batches / {nb0})")
-    for k in ("acc_prof", "acc_tally", "acc_n"):
-        a = st[k]
-        st[k] = np.concatenate([a, np.zeros((nb - nb0,) + a.shape[1:])])
+    for k in ("acc_prof", "acc_tally", "acc_n", "acc_flux", "acc_flux_n"):
+        if k in st:  # the flux's only with [flux]
+            st[k] = np.concatenate([st[k], np.zeros((nb - nb0,) + st[k].shape[1:])])
     return st
 
 
@@ -177,6 +177,8 @@ def run(sc: Scene, *, out: "str | Path | None" = None, resume: bool = False,
                 st["acc_prof"][k] += prof
                 st["acc_tally"][k] += inc
                 st["acc_n"][k] += (1.0, se)
+            if "flux" in sc.spec:  # the intruder-flux windows and resets (slab.flux)
+                flux.record(sc, su, st, blk, prof)
             st["block"] = np.int64(blk + 1)
             ran += 1
             if bar is not None:

@@ -52,7 +52,7 @@ class SlabResult(RunResult):
     gamma_theory: float = math.nan
     gstar: float = math.nan
     gstar_err: float = math.nan
-    dlnT: float = math.nan  # ln T(bottom of bulk) - ln T(top of bulk)
+    dlnT: float = math.nan  # ln T(bottom of bulk) - ln T(top of bulk); periodic: peak to peak
     lambda_grad_max: float = math.nan  # max over the bulk of lambda |d ln T/dz|
     bulk: tuple[float, float] = (math.nan, math.nan)  # z range in lambda_ref
     q_wall_bottom: float = math.nan
@@ -81,6 +81,24 @@ class SlabResult(RunResult):
     equilibrium_slope_theory: dict[str, float] = field(default_factory=dict)
     equilibrium_slope_local: dict[str, float] = field(default_factory=dict)
     equilibrium_minus_X: dict[str, float] = field(default_factory=dict)
+    # the intruder-flux observable ([flux], slab.flux): Lambda = K/D0*, D0*, K = (D0* + D*) r
+    # + D^T* with r = d ln n/d ln T of the box (flux_r), one standard error each; the window
+    # factor <exp(-t/tau_mode)> that D0* and K were divided by; blocks and flag of Lambda's
+    # error; the theory of the simulated equation at COMPARE_ORDERS ({order: {D0, K}})
+    flux_Lambda: float = math.nan
+    flux_Lambda_err: float = math.nan
+    flux_D0: float = math.nan
+    flux_D0_err: float = math.nan
+    flux_K: float = math.nan
+    flux_K_err: float = math.nan
+    flux_r: float = math.nan
+    flux_window_factor: float = math.nan
+    flux_blocks: float = math.nan
+    flux_error_flag: str = ""
+    flux_theory: dict[str, dict[str, float]] = field(default_factory=dict)
+    #: heated periodic box: Lambda read on the rising and on the falling half of T(z) alone
+    Lambda_rising: float = math.nan
+    Lambda_falling: float = math.nan
     nu_coll_gas: float = math.nan  # collisions per particle, units of the local nu
     nu_coll_intruder: float = math.nan
     profiles: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
@@ -98,6 +116,15 @@ class SlabResult(RunResult):
                     f"{f(self.equilibrium_slope, self.equilibrium_slope_err)}{flag}   "
                     f"phi_bulk = {self.phi_bulk:.4g}   simulated: {self.kinetic_equation or '-'}"
                     f"   theory {th}")
+        if self.flux_theory or math.isfinite(self.flux_Lambda):
+            th = self.flux_theory.get("6", {})
+            flag = f" ({self.flux_error_flag})" if self.flux_error_flag else ""
+            return (f"{self.name}: flux Lambda = {f(self.flux_Lambda, self.flux_Lambda_err)}"
+                    f"{flag}   D0* = {f(self.flux_D0, self.flux_D0_err)}   K = "
+                    f"{f(self.flux_K, self.flux_K_err)}   phi_bulk = {self.phi_bulk:.4g}   "
+                    f"theory ({self.kinetic_equation or '-'}, [6]) Lambda "
+                    f"{th.get('Lambda', math.nan):.4g}, D0* {th.get('D0', math.nan):.4g}, "
+                    f"K {th.get('K', math.nan):.4g}")
         status = self.Lambda_status + (f"; {self.Lambda_error_flag}" if self.Lambda_error_flag
                                        else "")
         lam = versus(self.Lambda, self.Lambda_err,
