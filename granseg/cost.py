@@ -37,6 +37,7 @@ import numpy as np
 from . import chain
 from .campaigns.cost_ladder import rung_scene, slab_scene
 from .coefficients import coefficients_and_lambda
+from .dsmc.outputs import replace_atomic
 
 #: Built-in scenes: the point where the Sonine orders differ most for D0* (dense, light
 #: intruder) and the fig2 peak of Lambda (phi = 0, g* = 0, alpha = alpha0 = 0.7,
@@ -179,9 +180,7 @@ class Ledger:
 
     def put(self, key: str, entry: dict[str, Any]) -> None:
         self.data[key] = entry
-        tmp = self.path.with_name(self.path.name + ".tmp")
-        tmp.write_text(json.dumps(self.data, indent=1, sort_keys=True))
-        os.replace(tmp, self.path)
+        replace_atomic(self.path, json.dumps(self.data, indent=1, sort_keys=True))
 
 
 def _blocks_done(ckpt: Path) -> int:
@@ -525,7 +524,5 @@ def write_markdown(rep: dict[str, Any], name: str, path: Path) -> Path:
     png = path.parent / f"cost_{name}.png"
     if Path(rep["png"]).resolve() != png.resolve():
         shutil.copyfile(rep["png"], png)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    replace_atomic(path, text)
     return path
